@@ -1,0 +1,1 @@
+"""The ``fuzzy-diag`` command line: it only wires the packages together and draws."""

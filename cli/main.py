@@ -1,2 +1,239 @@
-def app():
-    print("hello")
+"""``fuzzy-diag``: validate, evaluate and plot rule files; simulate scenarios.
+
+Exit codes: 0 ok, 1 bad input (the message names the file, the place and the problem),
+2 usage. No command prints a traceback for a user's mistake.
+"""
+
+from __future__ import annotations
+
+import functools
+import sys
+from pathlib import Path
+from typing import Any, Callable, Optional, TypeVar
+
+import typer
+
+import fuzzyspec
+from fuzzy_diag import rulebases
+from fuzzyspec import EvaluationError, SpecError
+
+app = typer.Typer(
+    name="fuzzy-diag",
+    help="Fuzzy control of mobile robots from YAML rule files: validate, evaluate, plot, simulate.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+plot_app = typer.Typer(help="Draw membership functions and control surfaces.", no_args_is_help=True)
+app.add_typer(plot_app, name="plot")
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+class BadInput(Exception):
+    """A user-facing error that is not tied to a place in a file."""
+
+
+def fail(message: str) -> None:
+    typer.echo(message, err=True)
+    raise typer.Exit(1)
+
+
+def friendly(command: F) -> F:
+    """Turn the library's errors into messages on stderr and exit status 1."""
+
+    @functools.wraps(command)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return command(*args, **kwargs)
+        except SpecError as exc:
+            fail(f"error: {exc}" if len(exc.problems) == 1 else "errors:\n" + "\n".join(f"  {p}" for p in exc.problems))
+        except (EvaluationError, BadInput) as exc:
+            fail(f"error: {exc}")
+
+    return wrapper  # type: ignore[return-value]
+
+
+def resolve_rule_file(reference: str) -> Path:
+    path = rulebases.resolve(reference)
+    if reference.startswith(rulebases.BUILTIN_PREFIX) and not path.exists():
+        raise BadInput(f"no built-in rule file '{reference}'; built-ins are: {', '.join(rulebases.names())}")
+    return path
+
+
+def load_rule_file(reference: str) -> fuzzyspec.FuzzySystem:
+    return fuzzyspec.load(resolve_rule_file(reference))
+
+
+def parse_assignments(pairs: list[str], option: str = "--set") -> dict[str, str]:
+    """``["x=1.0", "y=2"]`` → ``{"x": "1.0", "y": "2"}``; a malformed pair is a usage error."""
+    result: dict[str, str] = {}
+    for pair in pairs:
+        name, sep, value = pair.partition("=")
+        if not sep or not name.strip() or not value.strip():
+            raise typer.BadParameter(f"expected NAME=VALUE, got {pair!r}", param_hint=option)
+        result[name.strip()] = value.strip()
+    return result
+
+
+def numeric_assignments(pairs: list[str], option: str = "--set") -> dict[str, float]:
+    values = {}
+    for name, text in parse_assignments(pairs, option).items():
+        try:
+            values[name] = float(text)
+        except ValueError:
+            raise typer.BadParameter(f"{name}={text!r} is not a number", param_hint=option) from None
+    return values
+
+
+def image_path(path: Path) -> Path:
+    """Plots go only to image files, so a slip of the finger cannot overwrite a YAML file."""
+    if path.suffix.lower() not in _plots().IMAGE_SUFFIXES:
+        raise typer.BadParameter(f"{path} is not an image file name ({', '.join(_plots().IMAGE_SUFFIXES)})", param_hint="-o")
+    return path
+
+
+def _plots():
+    from fuzzy_diag.cli import plots  # matplotlib is imported only by commands that draw
+
+    return plots
+
+
+# -- validate / eval -------------------------------------------------------------------
+@app.command()
+@friendly
+def validate(files: list[str] = typer.Argument(..., help="Rule files (paths or builtin:NAME).")) -> None:
+    """Check rule files; print one line per file, every problem as file:line:column."""
+    problems: list[str] = []
+    for reference in files:
+        try:
+            summary = validate_one(resolve_rule_file(reference))
+            typer.echo(f"ok  {reference}: {summary}")
+        except SpecError as exc:
+            problems.extend(str(p) for p in exc.problems)
+        except BadInput as exc:
+            problems.append(str(exc))
+    if problems:
+        fail("\n".join(problems))
+
+
+def validate_one(path: Path) -> str:
+    """Validate one YAML file of whichever kind it is; return a one-line summary."""
+    doc = fuzzyspec.read_document(path)
+    if isinstance(doc.data, dict) and "rulebases" in doc.data:
+        from fuzzy_diag.scenarios import hierarchy
+
+        controller = hierarchy.load_hierarchy(path)
+        return f"controller hierarchy '{controller.spec.name}' with {len(controller.systems)} rule files"
+    if isinstance(doc.data, dict) and "world" in doc.data:
+        from fuzzy_diag.scenarios import world
+
+        scenario = world.load_scenario(path)
+        return f"scenario '{scenario.name}'"
+    fis = fuzzyspec.compile_document(doc)
+    return f"{fis.type} '{fis.name}', {len(fis.input_names)} inputs, {len(fis.output_names)} outputs, {len(fis.rules)} rules"
+
+
+@app.command("eval")
+@friendly
+def evaluate(
+    file: str = typer.Argument(..., help="Rule file (path or builtin:NAME)."),
+    assignments: list[str] = typer.Option([], "--set", "-s", help="An input or signal value, NAME=VALUE (repeat)."),
+    explain: bool = typer.Option(False, "--explain", help="Show every input's degrees and the rules that fired."),
+    all_rules: bool = typer.Option(False, "--all-rules", help="With --explain, list rules that did not fire too."),
+) -> None:
+    """Evaluate a rule file at one point."""
+    fis = load_rule_file(file)
+    values = numeric_assignments(assignments)
+    if explain:
+        typer.echo(fis.explain(values).format(all_rules=all_rules))
+        return
+    for name, value in fis.evaluate(values).items():
+        unit = fis.output_spec(name).unit
+        typer.echo(f"{name} = {value:.6g}" + (f" {unit}" if unit else ""))
+
+
+# -- plot ------------------------------------------------------------------------------
+@plot_app.command("mf")
+@friendly
+def plot_mf(
+    file: str = typer.Argument(..., help="Rule file (path or builtin:NAME)."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", help="Image file (default NAME_mf.png)."),
+) -> None:
+    """Draw every membership function of a rule file."""
+    fis = load_rule_file(file)
+    path = image_path(out or Path(f"{fis.name}_mf.png"))
+    plots = _plots()
+    typer.echo(f"wrote {plots.save(plots.membership_figure(fis), path)}")
+
+
+@plot_app.command("surface")
+@friendly
+def plot_surface(
+    file: str = typer.Argument(..., help="Rule file (path or builtin:NAME)."),
+    x: str = typer.Option(..., "--x", help="Input on the x axis."),
+    y: str = typer.Option(..., "--y", help="Input on the y axis."),
+    output: str = typer.Option(..., "--output", help="Output to draw."),
+    assignments: list[str] = typer.Option([], "--set", "-s", help="Fixed value of another input or signal, NAME=VALUE."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", help="Image file (default NAME_OUTPUT.png)."),
+) -> None:
+    """Draw one output over two inputs, the others fixed (like gensurf)."""
+    fis = load_rule_file(file)
+    check_surface(fis, x, y, output)
+    fixed = numeric_assignments(assignments)
+    missing = [n for n in fis.input_names + fis.signal_names if n not in fixed and n not in (x, y)]
+    if missing:
+        raise BadInput(f"{fis.source}: give a fixed value for {', '.join(missing)} with --set NAME=VALUE")
+    path = image_path(out or Path(f"{fis.name}_{output}.png"))
+    plots = _plots()
+    typer.echo(f"wrote {plots.save(plots.surface_figure(fis, x, y, output, fixed), path)}")
+
+
+def check_surface(fis: fuzzyspec.FuzzySystem, x: str, y: str, output: str) -> None:
+    for axis, name in (("--x", x), ("--y", y)):
+        if name not in fis.input_names:
+            raise BadInput(f"{fis.source}: {axis} '{name}' is not an input of {fis.name}{fuzzyspec.errors.did_you_mean(name, fis.input_names)}; inputs: {', '.join(fis.input_names)}")
+    if x == y:
+        raise BadInput("--x and --y must be different inputs")
+    if output not in fis.output_names:
+        raise BadInput(f"{fis.source}: '{output}' is not an output of {fis.name}; outputs: {', '.join(fis.output_names)}")
+
+
+@plot_app.command("surfaces")
+@friendly
+def plot_surfaces(
+    files: list[str] = typer.Argument(None, help="Rule files (default: every built-in one)."),
+    out: Path = typer.Option(Path("surfaces"), "-o", "--out", help="Folder for the PNGs."),
+) -> None:
+    """Draw every surface a rule file lists under `surfaces:` (all built-ins by default)."""
+    references = files or [f"{rulebases.BUILTIN_PREFIX}{n}" for n in rulebases.names()]
+    plots = _plots()
+    written = 0
+    for reference in references:
+        path = resolve_rule_file(reference)
+        doc = fuzzyspec.read_document(path)
+        if isinstance(doc.data, dict) and "rulebases" in doc.data:
+            continue  # the controller hierarchy: no surfaces of its own
+        fis = fuzzyspec.compile_document(doc)
+        if not fis.spec.surfaces:
+            typer.echo(f"note: {reference} lists no surfaces", err=True)
+        for k, s in enumerate(fis.spec.surfaces):
+            check_surface(fis, s.x, s.y, s.output)
+            missing = [n for n in fis.input_names + fis.signal_names if n not in s.fixed and n not in (s.x, s.y)]
+            if missing:
+                raise BadInput(f"{fis.source}: surfaces[{k + 1}] needs a fixed value for {', '.join(missing)}")
+            stem = s.name or f"{s.output}_{s.x}_{s.y}"
+            target = out / f"{fis.name}__{stem}.png"
+            plots.save(plots.surface_figure(fis, s.x, s.y, s.output, s.fixed, title=s.name), target)
+            typer.echo(f"wrote {target}")
+            written += 1
+    if not written:
+        fail("no surfaces to draw")
+
+
+def main() -> None:  # pragma: no cover - console entry point
+    app()
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(app())

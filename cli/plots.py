@@ -1,0 +1,93 @@
+"""Pictures of rule files: membership functions (like MATLAB's plotmf) and control
+surfaces (like gensurf). Pure drawing: every number comes from the fuzzyspec API."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Mapping
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display needed; the CLI only writes files
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from fuzzyspec import FuzzySystem  # noqa: E402
+
+IMAGE_SUFFIXES = (".png", ".svg", ".pdf", ".jpg", ".jpeg")
+_SAMPLES = 721
+
+
+def _axis_label(name: str, unit: str | None) -> str:
+    return f"{name} [{unit}]" if unit else name
+
+
+def membership_figure(fis: FuzzySystem) -> plt.Figure:
+    """One panel per input (and per Mamdani output), every term drawn over its range."""
+    panels = [(n, fis.input_spec(n)) for n in fis.input_names]
+    panels += [(n, s) for n, s in fis.spec.outputs.items() if s.terms]
+    columns = 2 if len(panels) > 1 else 1
+    rows = math.ceil(len(panels) / columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(6.4 * columns, 2.6 * rows), squeeze=False)
+    for ax, (name, spec) in zip(axes.flat, panels):
+        lo, hi = spec.range.min, spec.range.max
+        x = np.linspace(lo, hi, _SAMPLES)
+        for label, mu in fis.memberships(name, x).items():
+            (line,) = ax.plot(x, mu, linewidth=1.6)
+            peak = x[int(np.argmax(mu))]
+            ax.annotate(label, (peak, min(float(mu.max()), 1.0)), textcoords="offset points", xytext=(0, 3),
+                        ha="center", fontsize=8, color=line.get_color())
+        kind = "output" if name in fis.output_names else "input"
+        ax.set_title(f"{kind} {name}" + (" (circular)" if getattr(spec, "circular", None) else ""), fontsize=10)
+        ax.set_xlabel(_axis_label(name, spec.unit))
+        ax.set_ylabel("μ")
+        ax.set_xlim(lo, hi)
+        ax.set_ylim(-0.02, 1.12)
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[len(panels):]:
+        ax.set_visible(False)
+    fig.suptitle(f"{fis.name}: membership functions", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def surface_grid(
+    fis: FuzzySystem, x: str, y: str, output: str, fixed: Mapping[str, float], n: int = 61
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The output over an n × n grid of ``x`` × ``y`` with every other variable fixed."""
+    xs, ys = _span(fis, x, n), _span(fis, y, n)
+    gx, gy = np.meshgrid(xs, ys)
+    values = {**fixed, x: gx, y: gy}
+    return gx, gy, np.asarray(fis.evaluate(values)[output])
+
+
+def _span(fis: FuzzySystem, name: str, n: int) -> np.ndarray:
+    spec = fis.spec.inputs.get(name)
+    if spec is None:
+        raise ValueError(f"'{name}' is a signal with no range: give it a fixed value instead of an axis")
+    return np.linspace(spec.range.min, spec.range.max, n)
+
+
+def surface_figure(
+    fis: FuzzySystem, x: str, y: str, output: str, fixed: Mapping[str, float], title: str | None = None
+) -> plt.Figure:
+    gx, gy, z = surface_grid(fis, x, y, output, fixed)
+    fig = plt.figure(figsize=(7.5, 5.6))
+    ax = fig.add_subplot(1, 1, 1, projection="3d")
+    ax.plot_surface(gx, gy, z, cmap="viridis", linewidth=0, antialiased=True)
+    ax.set_xlabel(_axis_label(x, fis.input_spec(x).unit))
+    ax.set_ylabel(_axis_label(y, fis.input_spec(y).unit))
+    ax.set_zlabel(_axis_label(output, fis.output_spec(output).unit))
+    held = ", ".join(f"{k}={v:g}" for k, v in fixed.items())
+    ax.set_title((title or f"{fis.name}: {output}") + (f"\n({held})" if held else ""), fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def save(fig: plt.Figure, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

@@ -1,0 +1,287 @@
+"""Consequent expressions: a tiny, safe arithmetic language (never ``eval``).
+
+Grammar::
+
+    expr   := term (('+' | '-') term)*
+    term   := unary (('*' | '/') unary)*
+    unary  := ('+' | '-') unary | atom
+    atom   := NUMBER | NAME | NAME '(' expr (',' expr)* ')' | '(' expr ')'
+
+Names are constants (folded to numbers when the expression is bound) or variables
+(inputs and signals, read from the evaluation environment as crisp numpy values).
+Functions: ``sgn`` (sign, 0 at 0), ``side`` (+1 for x ≥ 0, −1 otherwise: a sign that
+never vanishes, for "turn toward the fault, left on a tie"), ``abs``, ``min``, ``max``.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Callable, Mapping, Union
+
+import numpy as np
+
+from .errors import did_you_mean
+
+Value = Union[float, np.ndarray]
+
+
+def _side(x: Value) -> Value:
+    return np.where(np.asarray(x) >= 0.0, 1.0, -1.0)
+
+
+FUNCTIONS: dict[str, tuple[Callable[..., Value], int | None]] = {
+    "sgn": (np.sign, 1),
+    "side": (_side, 1),
+    "abs": (np.abs, 1),
+    "min": (lambda *a: np.minimum.reduce(np.broadcast_arrays(*a)), None),
+    "max": (lambda *a: np.maximum.reduce(np.broadcast_arrays(*a)), None),
+}
+
+
+class ExpressionError(ValueError):
+    """A consequent expression that cannot be parsed or bound; message says where."""
+
+
+@dataclass(frozen=True)
+class Number:
+    value: float
+
+    def text(self) -> str:
+        return repr(self.value).removesuffix(".0") if self.value.is_integer() else repr(self.value)
+
+
+@dataclass(frozen=True)
+class Name:
+    name: str
+
+    def text(self) -> str:
+        return self.name
+
+
+@dataclass(frozen=True)
+class Unary:
+    op: str
+    operand: "Node"
+
+    def text(self) -> str:
+        return f"{self.op}{_wrap(self.operand)}"
+
+
+@dataclass(frozen=True)
+class Binary:
+    op: str
+    left: "Node"
+    right: "Node"
+
+    def text(self) -> str:
+        return f"{_wrap(self.left)} {self.op} {_wrap(self.right)}"
+
+
+@dataclass(frozen=True)
+class Call:
+    function: str
+    arguments: tuple["Node", ...]
+
+    def text(self) -> str:
+        return f"{self.function}({', '.join(a.text() for a in self.arguments)})"
+
+
+Node = Union[Number, Name, Unary, Binary, Call]
+
+
+def _wrap(node: Node) -> str:
+    return f"({node.text()})" if isinstance(node, Binary) else node.text()
+
+
+_TOKEN = re.compile(
+    r"\s*(?:(?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)|(?P<name>[A-Za-z_][A-Za-z_0-9]*)|(?P<op>[-+*/(),]))"
+)
+
+
+def _tokens(text: str) -> list[tuple[str, str, int]]:
+    tokens, pos = [], 0
+    text = text.rstrip()
+    while pos < len(text):
+        match = _TOKEN.match(text, pos)
+        if not match or match.end() == pos:
+            raise ExpressionError(f"unexpected character {text[pos:].lstrip()[:1]!r} at position {pos + 1}")
+        kind = match.lastgroup or ""
+        tokens.append((kind, match[kind], match.start(kind) + 1))
+        pos = match.end()
+    return tokens
+
+
+class _Parser:
+    def __init__(self, text: str):
+        self.text = text
+        self.tokens = _tokens(text)
+        self.i = 0
+
+    def peek(self) -> tuple[str, str, int] | None:
+        return self.tokens[self.i] if self.i < len(self.tokens) else None
+
+    def take(self, value: str | None = None) -> tuple[str, str, int]:
+        token = self.peek()
+        if token is None:
+            raise ExpressionError(f"expression ends early{f', expected {value!r}' if value else ''}")
+        if value is not None and token[1] != value:
+            raise ExpressionError(f"expected {value!r} at position {token[2]}, found {token[1]!r}")
+        self.i += 1
+        return token
+
+    def parse(self) -> Node:
+        if not self.tokens:
+            raise ExpressionError("empty expression")
+        node = self.expr()
+        if self.peek() is not None:
+            kind, value, pos = self.peek()  # type: ignore[misc]
+            raise ExpressionError(f"unexpected {value!r} at position {pos}")
+        return node
+
+    def expr(self) -> Node:
+        node = self.term()
+        while (tok := self.peek()) and tok[1] in "+-" and tok[0] == "op":
+            self.take()
+            node = Binary(tok[1], node, self.term())
+        return node
+
+    def term(self) -> Node:
+        node = self.unary()
+        while (tok := self.peek()) and tok[1] in "*/" and tok[0] == "op":
+            self.take()
+            node = Binary(tok[1], node, self.unary())
+        return node
+
+    def unary(self) -> Node:
+        tok = self.peek()
+        if tok and tok[0] == "op" and tok[1] in "+-":
+            self.take()
+            return Unary(tok[1], self.unary())
+        return self.atom()
+
+    def atom(self) -> Node:
+        kind, value, pos = self.take()
+        if kind == "number":
+            return Number(float(value))
+        if kind == "name":
+            if (nxt := self.peek()) and nxt[1] == "(":
+                return self.call(value, pos)
+            return Name(value)
+        if value == "(":
+            node = self.expr()
+            self.take(")")
+            return node
+        raise ExpressionError(f"unexpected {value!r} at position {pos}")
+
+    def call(self, function: str, pos: int) -> Node:
+        if function not in FUNCTIONS:
+            raise ExpressionError(f"unknown function '{function}'{did_you_mean(function, FUNCTIONS)} at position {pos}")
+        self.take("(")
+        arguments = [self.expr()]
+        while (tok := self.peek()) and tok[1] == ",":
+            self.take()
+            arguments.append(self.expr())
+        self.take(")")
+        arity = FUNCTIONS[function][1]
+        if arity is not None and len(arguments) != arity:
+            raise ExpressionError(f"'{function}' takes {arity} argument(s), got {len(arguments)}")
+        return Call(function, tuple(arguments))
+
+
+def parse(text: str | float | int) -> Node:
+    """Parse a consequent written in a rule file (a number is already an expression)."""
+    if isinstance(text, bool):
+        raise ExpressionError(f"expected a number or an expression, got {text!r}")
+    if isinstance(text, (int, float)):
+        return Number(float(text))
+    return _Parser(str(text)).parse()
+
+
+def names(node: Node) -> set[str]:
+    """Every name the expression refers to (constants and variables)."""
+    if isinstance(node, Name):
+        return {node.name}
+    if isinstance(node, Unary):
+        return names(node.operand)
+    if isinstance(node, Binary):
+        return names(node.left) | names(node.right)
+    if isinstance(node, Call):
+        return set().union(*(names(a) for a in node.arguments))
+    return set()
+
+
+@dataclass(frozen=True)
+class BoundExpression:
+    """An expression with constants folded in; ``variables`` are read at evaluation."""
+
+    node: Node
+    variables: frozenset[str]
+    constant_value: float | None  # set when the expression does not depend on variables
+
+    def __call__(self, env: Mapping[str, Value]) -> Value:
+        if self.constant_value is not None:
+            return self.constant_value
+        return _evaluate(self.node, env)
+
+    def text(self) -> str:
+        return self.node.text()
+
+
+def bind(node: Node, constants: Mapping[str, float], variables: set[str] | frozenset[str]) -> BoundExpression:
+    """Fold constants; every remaining name must be a known variable."""
+    folded = _fold(node, constants, variables)
+    used = frozenset(names(folded))
+    value = folded.value if isinstance(folded, Number) else None
+    return BoundExpression(folded, used, value)
+
+
+def _fold(node: Node, constants: Mapping[str, float], variables: set[str] | frozenset[str]) -> Node:
+    if isinstance(node, Number):
+        return node
+    if isinstance(node, Name):
+        if node.name in constants:
+            return Number(float(constants[node.name]))
+        if node.name in variables:
+            return node
+        known = list(constants) + list(variables)
+        raise ExpressionError(f"unknown name '{node.name}'{did_you_mean(node.name, known)}: not a constant, input or signal")
+    if isinstance(node, Unary):
+        operand = _fold(node.operand, constants, variables)
+        if isinstance(operand, Number):
+            return Number(-operand.value if node.op == "-" else operand.value)
+        return Unary(node.op, operand)
+    if isinstance(node, Binary):
+        left, right = _fold(node.left, constants, variables), _fold(node.right, constants, variables)
+        if isinstance(left, Number) and isinstance(right, Number):
+            value = float(_evaluate(Binary(node.op, left, right), {}))
+            if not np.isfinite(value):
+                raise ExpressionError(f"'{Binary(node.op, left, right).text()}' is not a finite number (division by zero?)")
+            return Number(value)
+        return Binary(node.op, left, right)
+    arguments = tuple(_fold(a, constants, variables) for a in node.arguments)
+    if all(isinstance(a, Number) for a in arguments):
+        return Number(float(_evaluate(Call(node.function, arguments), {})))
+    return Call(node.function, arguments)
+
+
+def _evaluate(node: Node, env: Mapping[str, Value]) -> Value:
+    if isinstance(node, Number):
+        return node.value
+    if isinstance(node, Name):
+        return env[node.name]
+    if isinstance(node, Unary):
+        value = _evaluate(node.operand, env)
+        return -value if node.op == "-" else value
+    if isinstance(node, Binary):
+        left, right = _evaluate(node.left, env), _evaluate(node.right, env)
+        if node.op == "+":
+            return left + right
+        if node.op == "-":
+            return left - right
+        if node.op == "*":
+            return left * right
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.divide(left, right)
+    function = FUNCTIONS[node.function][0]
+    return function(*(_evaluate(a, env) for a in node.arguments))

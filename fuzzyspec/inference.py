@@ -1,0 +1,346 @@
+"""The compiled evaluator of one rule file: zero-order Takagi–Sugeno or Mamdani.
+
+Built once by :func:`fuzzyspec.load`; :meth:`FuzzySystem.evaluate` takes scalars
+(returns floats) or numpy arrays of one shape (returns arrays), and both give the same
+numbers because the scalar path is the batch path on 0-d arrays.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from .defuzzifiers import DEFUZZIFIERS
+from .errors import EvaluationError, did_you_mean
+from .expressions import BoundExpression
+from .rules import Rule
+from .spec import InputSpec, OutputSpec, RuleFile
+from .terms import Term
+
+# Mamdani batches are aggregated in chunks so that (samples × universe) stays small.
+_MAMDANI_CHUNK_ELEMENTS = 2_000_000
+
+
+@dataclass(frozen=True)
+class _Input:
+    name: str
+    spec: InputSpec
+    labels: tuple[str, ...]
+    terms: tuple[Term, ...]
+
+    def memberships(self, x: np.ndarray) -> np.ndarray:
+        """Shape ``(n_terms, *x.shape)``; circular inputs see their neighbours' periods."""
+        if self.spec.circular is None:
+            return np.stack([t.membership(x) for t in self.terms])
+        period = self.spec.circular.period
+        return np.stack([_wrapped_membership(t, x, period) for t in self.terms])
+
+
+def _wrapped_membership(term: Term, x: np.ndarray, period: float) -> np.ndarray:
+    """Membership on a circle: the parts of a term beyond one end of the range wrap
+    round to the other end (a set centred on +180 covers -180), open-ended sides do not."""
+    mu = term.membership(x)
+    open_left, open_right = term.open_ended
+    if not open_right:
+        mu = np.maximum(mu, term.membership(x + period))
+    if not open_left:
+        mu = np.maximum(mu, term.membership(x - period))
+    return mu
+
+
+@dataclass
+class InputReading:
+    """How one input was read: the raw value, the value used, and every term's degree."""
+
+    raw: float
+    used: float
+    clipped: bool
+    memberships: dict[str, float]
+
+
+@dataclass
+class RuleFiring:
+    index: int
+    text: str
+    origin: str
+    strength: float
+    outputs: dict[str, float | str]
+
+
+@dataclass
+class OutputResult:
+    value: float
+    fired: bool
+    universe: np.ndarray | None = None
+    aggregated: np.ndarray | None = None
+    term_activations: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass
+class Explanation:
+    """A rule viewer: what each input read as, how strongly each rule fired, the outputs."""
+
+    system: str
+    inputs: dict[str, InputReading]
+    rules: list[RuleFiring]
+    outputs: dict[str, OutputResult]
+
+    def fired_rules(self, threshold: float = 0.0) -> list[RuleFiring]:
+        return [r for r in self.rules if r.strength > threshold]
+
+    def format(self, *, all_rules: bool = False) -> str:
+        lines = [f"system {self.system}", "inputs:"]
+        for name, reading in self.inputs.items():
+            degrees = ", ".join(f"{label} {mu:.3f}" for label, mu in reading.memberships.items() if mu > 0) or "no term"
+            note = f" (clipped from {reading.raw:g})" if reading.clipped else ""
+            lines.append(f"  {name} = {reading.used:g}{note}: {degrees}")
+        lines.append("rules:" if all_rules else "rules that fired:")
+        shown = self.rules if all_rules else self.fired_rules()
+        for r in shown:
+            lines.append(f"  [{r.index + 1:>3}] {r.strength:.4f}  {r.text}   <- {r.origin}")
+        if not shown:
+            lines.append("  (none)")
+        lines.append("outputs:")
+        for name, out in self.outputs.items():
+            lines.append(f"  {name} = {out.value:.6g}" + ("" if out.fired else "  (no rule fired)"))
+        return "\n".join(lines)
+
+
+class FuzzySystem:
+    """A validated, compiled rule file."""
+
+    def __init__(self, spec: RuleFile, rules: Sequence[Rule], *, constants: Mapping[str, float], source: str):
+        self.spec = spec
+        self.rules = tuple(rules)
+        self.constants = dict(constants)
+        self.source = source
+        self.name = spec.name
+        self.type = spec.type
+        self.input_names = tuple(spec.inputs)
+        self.signal_names = tuple(spec.signals)
+        self.output_names = tuple(spec.outputs)
+        self._inputs = tuple(
+            _Input(name, s, tuple(s.terms), tuple(s.terms.values())) for name, s in spec.inputs.items()
+        )
+        self._label_index = {i.name: {label: k for k, label in enumerate(i.labels)} for i in self._inputs}
+        # Per rule: (input position, term positions) for every clause.
+        positions = {i.name: p for p, i in enumerate(self._inputs)}
+        self._clauses = [
+            tuple((positions[c.input], tuple(self._label_index[c.input][l] for l in c.labels)) for c in rule.clauses)
+            for rule in self.rules
+        ]
+        self._weights = np.array([rule.weight for rule in self.rules])
+        self._rules_of = {o: [k for k, r in enumerate(self.rules) if o in r.consequents] for o in self.output_names}
+        self._held: dict[str, float | None] = {o: None for o in self.output_names}
+        self._universe = {o: self._grid(o) for o in self.output_names} if self.type == "mamdani" else {}
+
+    def __repr__(self) -> str:
+        return f"FuzzySystem({self.name!r}, {self.type}, {len(self.rules)} rules, from {self.source})"
+
+    # -- public API --------------------------------------------------------------
+    def evaluate(self, values: Mapping[str, float | np.ndarray]) -> dict[str, float | np.ndarray]:
+        """Crisp outputs for crisp inputs (and signals): floats for scalars, arrays for arrays."""
+        x, scalar = self._read(values)
+        strengths = self._strengths(x)
+        out = {o: self._output(o, strengths, x)[0] for o in self.output_names}
+        if scalar:
+            return {o: float(v) for o, v in out.items()}
+        return out
+
+    def explain(self, values: Mapping[str, float]) -> Explanation:
+        """Every rule's firing strength and every output's aggregated set, for one point."""
+        x, scalar = self._read(values)
+        if not scalar:
+            raise EvaluationError("explain() takes one point (scalars), not arrays")
+        strengths = self._strengths(x)
+        readings = {}
+        for i in self._inputs:
+            raw = float(np.asarray(values[i.name], dtype=float))
+            mu = i.memberships(x[i.name])
+            readings[i.name] = InputReading(raw, float(x[i.name]), self._was_clipped(i, raw), dict(zip(i.labels, map(float, mu))))
+        firings = []
+        for k, rule in enumerate(self.rules):
+            outputs = {
+                o: (c if isinstance(c, str) else float(c(x))) for o, c in rule.consequents.items()
+            }
+            firings.append(RuleFiring(k, rule.text(), rule.origin, float(strengths[k]), outputs))
+        results = {}
+        for o in self.output_names:
+            value, fired, aggregated, activations = self._output(o, strengths, x, detail=True)
+            results[o] = OutputResult(float(value), bool(fired), self._universe.get(o), aggregated, activations)
+        return Explanation(self.name, readings, firings, results)
+
+    def reset(self) -> None:
+        """Forget held outputs (the ``hold`` no-rule-fired choice)."""
+        self._held = {o: None for o in self.output_names}
+
+    def memberships(self, name: str, x: np.ndarray) -> dict[str, np.ndarray]:
+        """Each term's membership over ``x`` for an input or a Mamdani output (for plots)."""
+        x = np.asarray(x, dtype=float)
+        for i in self._inputs:
+            if i.name == name:
+                return dict(zip(i.labels, i.memberships(x)))
+        spec = self.spec.outputs.get(name)
+        if spec is not None and spec.terms:
+            return {label: t.membership(x) for label, t in spec.terms.items()}
+        raise KeyError(f"'{name}' is not an input or a Mamdani output of {self.name}")
+
+    def input_spec(self, name: str) -> InputSpec:
+        return self.spec.inputs[name]
+
+    def output_spec(self, name: str) -> OutputSpec:
+        return self.spec.outputs[name]
+
+    # -- reading inputs ----------------------------------------------------------
+    def _read(self, values: Mapping[str, float | np.ndarray]) -> tuple[dict[str, np.ndarray], bool]:
+        expected = self.input_names + self.signal_names
+        unknown = [k for k in values if k not in expected]
+        if unknown:
+            raise EvaluationError(
+                f"{self.source}: '{unknown[0]}' is not an input or signal of {self.name}{did_you_mean(unknown[0], expected)}; "
+                f"expected {', '.join(expected)}"
+            )
+        missing = [k for k in expected if k not in values]
+        if missing:
+            raise EvaluationError(f"{self.source}: missing value for {', '.join(repr(m) for m in missing)}")
+        try:
+            arrays = [np.asarray(values[k], dtype=float) for k in expected]
+        except (TypeError, ValueError) as exc:
+            raise EvaluationError(f"{self.source}: inputs must be numbers or numeric arrays ({exc})") from None
+        scalar = all(a.ndim == 0 for a in arrays)
+        try:
+            arrays = np.broadcast_arrays(*arrays)
+        except ValueError:
+            shapes = ", ".join(f"{k} {a.shape}" for k, a in zip(expected, arrays))
+            raise EvaluationError(f"{self.source}: inputs have different shapes: {shapes}") from None
+        x = dict(zip(expected, arrays))
+        for name, a in x.items():
+            if np.isnan(a).any():
+                raise EvaluationError(f"{self.source}: {name} is NaN" + ("" if scalar else f" at {_first(np.isnan(a))}"))
+        for i in self._inputs:
+            x[i.name] = self._in_range(i, x[i.name], scalar)
+        return x, scalar
+
+    def _in_range(self, i: _Input, a: np.ndarray, scalar: bool) -> np.ndarray:
+        lo, hi = i.spec.range.min, i.spec.range.max
+        if i.spec.circular is not None:
+            return (a - lo) % i.spec.circular.period + lo
+        outside = (a < lo) | (a > hi)
+        if outside.any() and self.spec.on_out_of_range == "error":
+            where = "" if scalar else f" at {_first(outside)}"
+            bad = float(a) if scalar else float(a[_first(outside)])
+            raise EvaluationError(f"{self.source}: {i.name} = {bad:g}{where} is outside its range [{lo:g}, {hi:g}]")
+        return np.clip(a, lo, hi)
+
+    def _was_clipped(self, i: _Input, raw: float) -> bool:
+        return i.spec.circular is None and not (i.spec.range.min <= raw <= i.spec.range.max)
+
+    # -- inference ---------------------------------------------------------------
+    def _strengths(self, x: dict[str, np.ndarray]) -> np.ndarray:
+        """Firing strength of every rule, weights applied: shape ``(n_rules, *shape)``."""
+        shape = next(iter(x.values())).shape
+        mu = [i.memberships(x[i.name]) for i in self._inputs]
+        use_min = self.spec.and_operator == "min"
+        use_probor = self.spec.operators.or_ == "probor"
+        strengths = np.empty((len(self.rules),) + shape)
+        for k, clauses in enumerate(self._clauses):
+            w = np.ones(shape)
+            for position, terms in clauses:
+                degree = mu[position][terms[0]]
+                for t in terms[1:]:
+                    other = mu[position][t]
+                    degree = degree + other - degree * other if use_probor else np.maximum(degree, other)
+                w = np.minimum(w, degree) if use_min else w * degree
+            strengths[k] = w
+        return strengths * self._weights.reshape((-1,) + (1,) * len(shape))
+
+    def _output(self, name: str, strengths: np.ndarray, x: dict[str, np.ndarray], detail: bool = False):
+        rules = self._rules_of[name]
+        if self.type == "takagi_sugeno":
+            value, fired = self._takagi_sugeno(name, rules, strengths[rules], x)
+            aggregated, activations = None, {}
+        else:
+            value, fired, aggregated, activations = self._mamdani(name, rules, strengths[rules], detail)
+        value = self._no_rule_fired(name, value, fired, x)
+        return (value, fired, aggregated, activations) if detail else (value, fired)
+
+    def _takagi_sugeno(self, name: str, rules: list[int], w: np.ndarray, x: dict[str, np.ndarray]):
+        shape = w.shape[1:]
+        consequents = [self.rules[k].consequents[name] for k in rules]
+        c = np.stack([np.broadcast_to(np.asarray(e(x), dtype=float), shape) for e in consequents])  # type: ignore[operator]
+        total = w.sum(axis=0)
+        fired = total > 0
+        spec = self.spec.outputs[name]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            if spec.circular is not None:
+                turn = 2.0 * math.pi / spec.circular.period
+                value = np.arctan2((w * np.sin(c * turn)).sum(axis=0), (w * np.cos(c * turn)).sum(axis=0)) / turn
+            else:
+                value = (w * c).sum(axis=0) / total
+        if spec.range is not None:
+            value = np.clip(value, spec.range.min, spec.range.max)
+        return value, fired
+
+    def _grid(self, name: str) -> np.ndarray:
+        spec = self.spec.outputs[name]
+        resolution = (spec.defuzzifier.resolution if spec.defuzzifier else 1001)
+        return np.linspace(spec.range.min, spec.range.max, resolution)  # type: ignore[union-attr]
+
+    def _mamdani(self, name: str, rules: list[int], alpha: np.ndarray, detail: bool):
+        spec = self.spec.outputs[name]
+        y = self._universe[name]
+        labels = list(spec.terms)  # type: ignore[arg-type]
+        term_mu = np.stack([t.membership(y) for t in spec.terms.values()])  # type: ignore[union-attr]
+        term_of_rule = np.array([labels.index(self.rules[k].consequents[name]) for k in rules])  # type: ignore[arg-type]
+        shape = alpha.shape[1:]
+        flat = alpha.reshape(len(rules), -1)
+        method = DEFUZZIFIERS[(spec.defuzzifier.method if spec.defuzzifier else "centroid")]
+        implication_min = self.spec.operators.implication == "min"
+        aggregation_sum = self.spec.operators.aggregation == "sum"
+        chunk = max(1, _MAMDANI_CHUNK_ELEMENTS // (y.size * max(len(rules), 1)))
+        values = np.empty(flat.shape[1])
+        last_set = None
+        for start in range(0, flat.shape[1], chunk):
+            a = flat[:, start:start + chunk]  # (rules, B)
+            clipped = (
+                np.minimum(a[:, :, None], term_mu[term_of_rule][:, None, :])
+                if implication_min
+                else a[:, :, None] * term_mu[term_of_rule][:, None, :]
+            )  # (rules, B, N)
+            aggregated = np.minimum(clipped.sum(axis=0), 1.0) if aggregation_sum else clipped.max(axis=0)
+            values[start:start + chunk] = method(y, aggregated)
+            last_set = aggregated
+        values = values.reshape(shape)
+        # An empty aggregated set (NaN from the defuzzifier) counts as "no rule fired".
+        fired = (flat.sum(axis=0) > 0).reshape(shape) & ~np.isnan(values)
+        activations: dict[str, float] = {}
+        if detail:
+            for label in labels:
+                mask = [r for r, t in enumerate(term_of_rule) if labels[t] == label]
+                activations[label] = float(flat[mask, 0].max()) if mask else 0.0
+            return values, fired, last_set[0], activations  # type: ignore[index]
+        return values, fired, None, activations
+
+    def _no_rule_fired(self, name: str, value: np.ndarray, fired: np.ndarray, x: dict[str, np.ndarray]) -> np.ndarray:
+        if fired.all():
+            if value.ndim == 0:
+                self._held[name] = float(value)
+            return value
+        policy = self.spec.no_rule_fired(name)
+        if policy.action == "error":
+            where = "" if value.ndim == 0 else f" at {_first(~fired)}"
+            point = ", ".join(f"{k}={float(v if v.ndim == 0 else v[_first(~fired)]):g}" for k, v in x.items())
+            raise EvaluationError(f"{self.source}: no rule fired for output '{name}'{where} ({point})")
+        held = self._held[name]
+        fallback = held if (policy.action == "hold" and held is not None) else policy.fallback
+        value = np.where(fired, value, fallback)
+        if value.ndim == 0:
+            self._held[name] = float(value)
+        return value
+
+
+def _first(mask: np.ndarray) -> tuple[int, ...]:
+    return tuple(int(i[0]) for i in np.nonzero(mask))

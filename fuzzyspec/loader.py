@@ -1,0 +1,235 @@
+"""Load a rule file: read → validate → check it as a whole → expand tables → compile.
+
+Every problem is collected with its position and raised together as one
+:class:`~fuzzyspec.errors.SpecError`, so a user fixes a file in one pass.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Mapping
+
+from . import expressions
+from .errors import Problem, SpecError, did_you_mean, one_of
+from .inference import FuzzySystem
+from .rules import Clause, Consequent, Rule
+from .source import Document, PathKey, parse_document, read_document
+from .spec import DONT_CARE, ConstantsOnly, RuleFile, TableSpec
+from .validation import validate
+
+
+def load(path: str | Path) -> FuzzySystem:
+    """Load, validate and compile a rule file."""
+    return compile_document(read_document(path))
+
+
+def loads(text: str, file: str = "<string>") -> FuzzySystem:
+    """Like :func:`load`, from YAML text (``file`` names it in error messages)."""
+    return compile_document(parse_document(text, file))
+
+
+def compile_document(doc: Document) -> FuzzySystem:
+    if not isinstance(doc.data, dict):
+        raise SpecError([doc.problem((), "a rule file must be a mapping of keys (schema_version, name, type, inputs, ...)")])
+    constants = {name: c.value for name, c in validate(doc, ConstantsOnly).constants.items()}
+    spec = validate(doc, RuleFile, context={"constants": constants})
+    checker = _Checker(doc, spec, constants)
+    rules = checker.rules()
+    if checker.problems:
+        raise SpecError(checker.problems)
+    return FuzzySystem(spec, rules, constants=constants, source=doc.file)
+
+
+class _Checker:
+    """Whole-file checks, and the expansion of the list and table forms into rules."""
+
+    def __init__(self, doc: Document, spec: RuleFile, constants: Mapping[str, float]):
+        self.doc, self.spec, self.constants = doc, spec, dict(constants)
+        self.problems: list[Problem] = []
+        self.variables = frozenset(spec.inputs) | frozenset(spec.signals)
+
+    def fail(self, path: PathKey, message: str, *, key: bool = False) -> None:
+        problem = self.doc.problem(path, message, key=key)
+        if problem not in self.problems:
+            self.problems.append(problem)
+
+    def rules(self) -> list[Rule]:
+        self._check_names()
+        self._check_outputs()
+        rules: list[Rule] = []
+        for i, rule in enumerate(self.spec.rules):
+            built = self._rule(("rules", i), rule.if_, rule.then, rule.weight, rule.name or f"rules[{i + 1}]")
+            if built:
+                rules.append(built)
+        for t, table in enumerate(self.spec.tables):
+            rules.extend(self._table(("tables", t), table))
+        if not rules and not self.problems:
+            self.fail((), "the file has no rules (give 'rules' or 'tables')")
+        self._check_every_output_used(rules)
+        self._check_surfaces()
+        return rules
+
+    def _check_surfaces(self) -> None:
+        for k, surface in enumerate(self.spec.surfaces):
+            path = ("surfaces", k)
+            if surface.output not in self.spec.outputs:
+                self.fail(path + ("output",), f"unknown output '{surface.output}'{did_you_mean(surface.output, self.spec.outputs)}")
+            for axis in ("x", "y"):
+                name = getattr(surface, axis)
+                if name not in self.spec.inputs and name not in self.spec.signals:
+                    self.fail(path + (axis,), f"unknown input or signal '{name}'{did_you_mean(name, list(self.spec.inputs) + list(self.spec.signals))}")
+            if surface.x == surface.y:
+                self.fail(path + ("y",), "x and y must be different variables")
+            for name in surface.fixed:
+                if name not in self.spec.inputs and name not in self.spec.signals:
+                    self.fail(path + ("fixed", name), f"unknown input or signal '{name}'", key=True)
+                elif name in (surface.x, surface.y):
+                    self.fail(path + ("fixed", name), f"'{name}' is an axis of this surface; it cannot also be fixed", key=True)
+
+    # -- whole-file checks -------------------------------------------------------
+    def _check_names(self) -> None:
+        owners: dict[str, str] = {}
+        for section in ("constants", "inputs", "signals", "outputs"):
+            for name in getattr(self.spec, section):
+                if name in expressions.FUNCTIONS:
+                    self.fail((section, name), f"'{name}' is a function name and cannot name a {section[:-1]}", key=True)
+                if name in owners:
+                    self.fail((section, name), f"'{name}' is already used in {owners[name]}; names must be unique across constants, inputs, signals and outputs", key=True)
+                owners.setdefault(name, section)
+
+    def _check_outputs(self) -> None:
+        mamdani = self.spec.type == "mamdani"
+        for name, out in self.spec.outputs.items():
+            path = ("outputs", name)
+            if mamdani:
+                if out.range is None:
+                    self.fail(path, f"Mamdani output '{name}' needs a 'range' (its universe)")
+                if not out.terms:
+                    self.fail(path, f"Mamdani output '{name}' needs 'terms'")
+                if out.circular:
+                    self.fail(path + ("circular",), "a circular output is only supported for takagi_sugeno files", key=True)
+            else:
+                for key in ("terms", "defuzzifier"):
+                    if getattr(out, key) is not None:
+                        self.fail(path + (key,), f"'{key}' belongs to Mamdani outputs; a takagi_sugeno output takes its values from the rules", key=True)
+                if out.circular and out.range is not None:
+                    self.fail(path + ("range",), "a circular output is wrapped by its period; give no 'range'", key=True)
+
+    def _check_every_output_used(self, rules: list[Rule]) -> None:
+        used = {name for rule in rules for name in rule.consequents}
+        for name in self.spec.outputs:
+            if name not in used and not self.problems:
+                self.fail(("outputs", name), f"no rule gives output '{name}'", key=True)
+
+    # -- antecedents -------------------------------------------------------------
+    def _clauses(self, paths: Mapping[str, PathKey], antecedent: Mapping[str, Any]) -> tuple[Clause, ...] | None:
+        """Check an antecedent; ``paths`` says where each variable's clause is written."""
+        clauses, ok = [], True
+        for variable, labels in antecedent.items():
+            where = paths[variable]
+            if variable not in self.spec.inputs:
+                if variable in self.spec.signals:
+                    self.fail(where, f"'{variable}' is a signal (a crisp value for consequents), not a fuzzified input", key=True)
+                else:
+                    self.fail(where, f"unknown input '{variable}'{did_you_mean(variable, self.spec.inputs)}", key=True)
+                ok = False
+                continue
+            names = (labels,) if isinstance(labels, str) else tuple(labels)
+            if DONT_CARE in names:
+                if len(names) > 1:
+                    self.fail(where, f"'{DONT_CARE}' cannot be combined with other labels")
+                    ok = False
+                continue
+            terms = self.spec.inputs[variable].terms
+            for k, label in enumerate(names):
+                if label not in terms:
+                    at = where if isinstance(labels, str) else where + (k,)
+                    self.fail(at, f"unknown term '{label}' of input '{variable}'{did_you_mean(label, terms)}; terms are {one_of(terms)}")
+                    ok = False
+            if len(set(names)) != len(names):
+                self.fail(where, f"a label is repeated in {list(names)}")
+                ok = False
+            clauses.append(Clause(variable, names))
+        return tuple(clauses) if ok else None
+
+    # -- consequents -------------------------------------------------------------
+    def _consequent(self, path: PathKey, output: str, value: Any) -> Consequent | None:
+        if output not in self.spec.outputs:
+            self.fail(path, f"unknown output '{output}'{did_you_mean(output, self.spec.outputs)}", key=True)
+            return None
+        if self.spec.type == "mamdani":
+            terms = self.spec.outputs[output].terms or {}
+            if not isinstance(value, str) or value not in terms:
+                self.fail(path, f"a Mamdani consequent must name a term of '{output}': {one_of(terms)}; got {value!r}{did_you_mean(str(value), terms)}")
+                return None
+            return value
+        try:
+            return expressions.bind(expressions.parse(value), self.constants, self.variables)
+        except expressions.ExpressionError as exc:
+            self.fail(path, f"in consequent {value!r}: {exc}")
+            return None
+
+    def _rule(self, path: PathKey, antecedent: Mapping[str, Any], then: Mapping[str, Any], weight: float, origin: str) -> Rule | None:
+        clauses = self._clauses({v: path + ("if", v) for v in antecedent}, antecedent)
+        consequents = {out: self._consequent(path + ("then", out), out, value) for out, value in then.items()}
+        if clauses is None or any(c is None for c in consequents.values()):
+            return None
+        return Rule(clauses, consequents, weight, origin, self.doc.location(path))  # type: ignore[arg-type]
+
+    # -- tables ------------------------------------------------------------------
+    def _table(self, path: PathKey, table: TableSpec) -> list[Rule]:
+        column_input = table.columns.input
+        if column_input not in self.spec.inputs:
+            self.fail(path + ("columns", "input"), f"unknown input '{column_input}'{did_you_mean(column_input, self.spec.inputs)}")
+            return []
+        if table.output not in self.spec.outputs:
+            self.fail(path + ("output",), f"unknown output '{table.output}'{did_you_mean(table.output, self.spec.outputs)}")
+            return []
+        columns = table.columns.terms
+        known = self.spec.inputs[column_input].terms
+        bad = [k for k, term in enumerate(columns) if term not in known]
+        for k in bad:
+            self.fail(path + ("columns", "terms", k), f"unknown term '{columns[k]}' of input '{column_input}'{did_you_mean(columns[k], known)}; terms are {one_of(known)}")
+        if len(set(columns)) != len(columns):
+            self.fail(path + ("columns", "terms"), f"a column is repeated in {columns}")
+            return []
+        if column_input in table.given:
+            self.fail(path + ("given", column_input), f"'{column_input}' is the column input; it cannot also be in 'given'", key=True)
+            return []
+        if bad:
+            return []
+        rules = []
+        for j, row in enumerate(table.rows):
+            rules.extend(self._table_row(path, table, j, row.when, row.cells))
+        return rules
+
+    def _table_row(self, table_path: PathKey, table: TableSpec, j: int, when: Mapping[str, Any], cells: Mapping[str, Any]) -> list[Rule]:
+        row_path = table_path + ("rows", j)
+        columns = table.columns.terms
+        column_input = table.columns.input
+        for variable in when:
+            if variable == column_input or variable in table.given:
+                self.fail(row_path + ("when", variable), f"'{variable}' is already fixed by the table's {'columns' if variable == column_input else 'given'}", key=True)
+                return []
+        missing = [c for c in columns if c not in cells]
+        extra = [c for c in cells if c not in columns]
+        for c in extra:
+            self.fail(row_path + ("cells", c), f"cell '{c}' is not a column of table '{table.name}'{did_you_mean(c, columns)}; columns are {one_of(columns)}", key=True)
+        if missing:
+            self.fail(row_path + ("cells",), f"row {j + 1} of table '{table.name}' has no cell for column(s) {', '.join(missing)}")
+        if missing or extra:
+            return []
+        paths = {v: table_path + ("given", v) for v in table.given} | {v: row_path + ("when", v) for v in when}
+        shared = self._clauses(paths, {**table.given, **when})
+        if shared is None:
+            return []
+        row_text = ", ".join(f"{k}={v if isinstance(v, str) else '|'.join(v)}" for k, v in when.items()) or "all"
+        rules = []
+        for column in columns:
+            consequent = self._consequent(row_path + ("cells", column), table.output, cells[column])
+            if consequent is None:
+                continue
+            clauses = shared + (Clause(column_input, (column,)),)
+            origin = f"{table.name} row {j + 1} ({row_text}), column {column}"
+            rules.append(Rule(clauses, {table.output: consequent}, table.weight, origin, self.doc.location(row_path + ("cells", column))))
+        return rules

@@ -1,0 +1,155 @@
+schema_version: 1
+name: fault_azimuth_literal
+description: >-
+  The paper's literal fault-azimuth estimator (Section 3.2): w_j = I_j^2 and the plain
+  weighted ARITHMETIC mean of the microphone angles theta_j in [-180, 180]. Kept only to
+  show and test its failure for sources behind the robot (a source at 180 deg reads as
+  about +30 deg for a cardioid field); the controller uses fault_azimuth.yaml.
+type: takagi_sugeno
+
+operators: {and: product, or: max}
+
+# No microphone hears anything (all I_j = 0, which the scenario side should not produce:
+# I_j = S_j / S_max has at least one 1 whenever there is a sound): report straight ahead.
+on_no_rule_fired: {action: default, value: 0.0}
+on_out_of_range: clip
+
+constants:
+  # Microphone axes, robot frame, + = left (paper Fig. 5: 16 microphones every 22.5 deg).
+  TH_F: {value: 0, unit: deg, note: "axis of microphone F (Front)"}
+  TH_SL: {value: 22.5, unit: deg, note: "axis of microphone SL (Slight-Left)"}
+  TH_ML: {value: 45, unit: deg, note: "axis of microphone ML (Middle-Left)"}
+  TH_BL: {value: 67.5, unit: deg, note: "axis of microphone BL (Big-Left)"}
+  TH_L: {value: 90, unit: deg, note: "axis of microphone L (Left)"}
+  TH_BBL: {value: 112.5, unit: deg, note: "axis of microphone BBL (Back-Big-Left)"}
+  TH_BML: {value: 135, unit: deg, note: "axis of microphone BML (Back-Middle-Left)"}
+  TH_BSL: {value: 157.5, unit: deg, note: "axis of microphone BSL (Back-Slight-Left)"}
+  TH_B: {value: 180, unit: deg, note: "axis of microphone B (Back)"}
+  TH_BSR: {value: -157.5, unit: deg, note: "axis of microphone BSR (Back-Slight-Right)"}
+  TH_BMR: {value: -135, unit: deg, note: "axis of microphone BMR (Back-Middle-Right)"}
+  TH_BBR: {value: -112.5, unit: deg, note: "axis of microphone BBR (Back-Big-Right)"}
+  TH_R: {value: -90, unit: deg, note: "axis of microphone R (Right)"}
+  TH_BR: {value: -67.5, unit: deg, note: "axis of microphone BR (Big-Right)"}
+  TH_MR: {value: -45, unit: deg, note: "axis of microphone MR (Middle-Right)"}
+  TH_SR: {value: -22.5, unit: deg, note: "axis of microphone SR (Slight-Right)"}
+
+inputs:
+  I_F:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_SL:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_ML:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_BL:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_L:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_BBL:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_BML:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_BSL:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_B:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_BSR:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_BMR:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_BBR:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_R:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_BR:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_MR:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+  I_SR:
+    unit: "1"
+    range: {min: 0, max: 1}
+    terms:
+      heard: {shape: power, zero: 0, one: 1, exponent: 2}   # paper: mu(I) = I^2
+
+outputs:
+  theta_fault:
+    unit: deg
+    range: {min: -180, max: 180}
+
+rules:
+  - if: {I_F: heard}
+    then: {theta_fault: TH_F}
+  - if: {I_SL: heard}
+    then: {theta_fault: TH_SL}
+  - if: {I_ML: heard}
+    then: {theta_fault: TH_ML}
+  - if: {I_BL: heard}
+    then: {theta_fault: TH_BL}
+  - if: {I_L: heard}
+    then: {theta_fault: TH_L}
+  - if: {I_BBL: heard}
+    then: {theta_fault: TH_BBL}
+  - if: {I_BML: heard}
+    then: {theta_fault: TH_BML}
+  - if: {I_BSL: heard}
+    then: {theta_fault: TH_BSL}
+  - if: {I_B: heard}
+    then: {theta_fault: TH_B}
+  - if: {I_BSR: heard}
+    then: {theta_fault: TH_BSR}
+  - if: {I_BMR: heard}
+    then: {theta_fault: TH_BMR}
+  - if: {I_BBR: heard}
+    then: {theta_fault: TH_BBR}
+  - if: {I_R: heard}
+    then: {theta_fault: TH_R}
+  - if: {I_BR: heard}
+    then: {theta_fault: TH_BR}
+  - if: {I_MR: heard}
+    then: {theta_fault: TH_MR}
+  - if: {I_SR: heard}
+    then: {theta_fault: TH_SR}

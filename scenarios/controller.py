@@ -1,0 +1,161 @@
+"""The hierarchical fuzzy controller of Sections 2 and 5.
+
+Each control step:
+
+1. θ_fault from the 16 normalised intensities (``fault_azimuth``).
+2. For every obstacle: breached level, trend and block angles → urgency (``urgency``).
+   The most urgent obstacle is the *priority obstacle* (ties: the smaller breached
+   level, then the name, so the choice is reproducible).
+3. Necessity for the priority obstacle (``necessity``). At or above T_avoid the robot
+   avoids it, with ``dynamic_avoidance`` when the obstacle moves (its speed at least
+   ``moving_speed_threshold_mps``) and ``static_avoidance`` otherwise; below, or with
+   no obstacle at all, it navigates (``navigation``).
+
+Conventions (all from docs/controller-contract.md, computed in preprocessing.py):
+
+* An obstacle is "moving" by its sensed speed *now*: one that has stopped is static,
+  with the static safety radius and the static trend.
+* ``d_obs`` is the footprint-to-surface clearance or the centre distance, as the
+  hierarchy's ``safety_boundary.distance`` says.
+* Every angle handed to a rule file is in degrees, robot frame; conversion happens in
+  :meth:`HierarchicalController.obstacle_inputs` and :meth:`navigation_inputs` only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from . import preprocessing as pre
+from .hierarchy import Hierarchy
+from .robot import Command
+from .sensing import MICROPHONES, ObstacleView, Perception
+
+NAVIGATION = "navigation"
+AVOID_STATIC = "avoid_static"
+AVOID_DYNAMIC = "avoid_dynamic"
+
+
+@dataclass(frozen=True)
+class ObstacleAssessment:
+    """The crisp preprocessing of one obstacle and its urgency."""
+
+    name: str
+    moving: bool
+    distance: float
+    safety_radius: float
+    breached: float
+    theta_obs: float      # deg
+    theta_obs_v: float    # deg (direction of its own velocity; 0 when still)
+    trend: float          # deg
+    block: float          # deg
+    urgency: float
+
+
+@dataclass(frozen=True)
+class Decision:
+    """What the controller decided and why, for logging."""
+
+    mode: str
+    theta_fault: float         # deg
+    theta_boundary: float      # deg
+    d_boundary: float          # m
+    delta_theta: float         # deg
+    priority: str | None
+    necessity: float
+    assessments: tuple[ObstacleAssessment, ...] = field(default_factory=tuple)
+    steering_deg: float = 0.0
+    traction: float = 0.0
+
+    @property
+    def urgencies(self) -> dict[str, float]:
+        return {a.name: a.urgency for a in self.assessments}
+
+
+class HierarchicalController:
+    def __init__(self, hierarchy: Hierarchy):
+        self.h = hierarchy
+        self.systems = hierarchy.systems
+        s = hierarchy.safety
+        self.r_safe_static = pre.static_safety_radius_m(s.v_max_mps, s.a_max_mps2, s.t_delay_s, s.sensor_error_m)
+
+    # -- the pieces ----------------------------------------------------------------
+    def fault_azimuth_deg(self, p: Perception) -> float:
+        values = {"I_" + m: p.intensities[m] for m in MICROPHONES}
+        return self._run("fault_azimuth", values)["theta_fault"]
+
+    def navigation_inputs(self, p: Perception, theta_fault: float) -> dict[str, float]:
+        theta_boundary = math.degrees(p.equipment.bearing)
+        return {
+            "theta_fault": theta_fault,
+            "theta_boundary": theta_boundary,
+            "delta_theta": pre.delta_theta_deg(theta_fault, theta_boundary),
+            "d_boundary": p.equipment.boundary_distance,
+        }
+
+    def obstacle_inputs(self, p: Perception, o: ObstacleView, theta_fault: float) -> ObstacleAssessment:
+        s, sw = self.h.safety, self.h.switching
+        moving = o.speed >= sw.moving_speed_threshold_mps
+        distance = o.clearance if s.distance == "clearance" else o.centre_distance
+        theta_obs = math.degrees(o.bearing)
+        if moving:
+            v_rel = pre.relative_speed_mps(o.velocity, p.velocity)
+            radius = pre.dynamic_safety_radius_m(self.r_safe_static, s.k_s, v_rel, s.a_max_mps2)
+            rel_velocity = (o.velocity[0] - p.velocity[0], o.velocity[1] - p.velocity[1])
+            trend = pre.dynamic_trend_deg(pre.velocity_direction_deg(rel_velocity, p.heading), theta_obs)
+            theta_obs_v = pre.velocity_direction_deg(o.velocity, p.heading)
+        else:
+            radius = self.r_safe_static
+            trend = pre.static_trend_deg(theta_obs)
+            theta_obs_v = 0.0
+        breached = pre.breached_level(distance, radius)
+        block = pre.block_angle_deg(theta_fault, theta_obs)
+        urgency = self._run("urgency", {"breached": breached, "trend": trend, "block": block})["urgency"]
+        return ObstacleAssessment(o.name, moving, distance, radius, breached, theta_obs, theta_obs_v,
+                                  trend, block, urgency)
+
+    @staticmethod
+    def priority_of(assessments: list[ObstacleAssessment]) -> ObstacleAssessment | None:
+        if not assessments:
+            return None
+        return min(assessments, key=lambda a: (-a.urgency, a.breached, a.name))
+
+    # -- one step --------------------------------------------------------------------
+    def decide(self, p: Perception) -> tuple[Command, Decision]:
+        theta_fault = self.fault_azimuth_deg(p)
+        nav = self.navigation_inputs(p, theta_fault)
+        assessments = [self.obstacle_inputs(p, o, theta_fault) for o in p.obstacles]
+        priority = self.priority_of(assessments)
+        necessity = 0.0
+        mode = NAVIGATION
+        if priority is not None:
+            necessity = self._run("necessity", {"breached": priority.breached, "trend": priority.trend,
+                                                "block": priority.block})["necessity"]
+            if necessity >= self.h.switching.avoid_threshold:
+                mode = AVOID_DYNAMIC if priority.moving else AVOID_STATIC
+        if mode == NAVIGATION:
+            out = self._run("navigation", nav)
+        else:
+            values = dict(nav, breached=priority.breached, theta_obs=priority.theta_obs,
+                          theta_obs_v=priority.theta_obs_v)
+            out = self._run("dynamic_avoidance" if mode == AVOID_DYNAMIC else "static_avoidance", values)
+        steering, traction = out["steering"], out["traction"]
+        decision = Decision(
+            mode=mode,
+            theta_fault=theta_fault,
+            theta_boundary=nav["theta_boundary"],
+            d_boundary=nav["d_boundary"],
+            delta_theta=nav["delta_theta"],
+            priority=priority.name if priority else None,
+            necessity=necessity,
+            assessments=tuple(assessments),
+            steering_deg=steering,
+            traction=traction,
+        )
+        return Command(acceleration=traction, steering=math.radians(steering)), decision
+
+    def _run(self, role: str, values: dict[str, float]) -> dict[str, float]:
+        """Evaluate one rule file with exactly the inputs and signals it declares."""
+        system = self.systems[role]
+        wanted = system.input_names + system.signal_names
+        return system.evaluate({k: values[k] for k in wanted})

@@ -1,0 +1,229 @@
+"""Run a scenario: perceive → decide → move, until the robot stops, collides or runs out of time.
+
+Run end (checked after every step, in this order):
+
+* ``collision``: the footprint touches (clearance ≤ 0) an equipment wall or an obstacle;
+* ``arrived``: the robot has been stopped (speed below ``sim.end.stopped_speed_mps``) for
+  ``sim.end.stopped_for_s`` and its front centre is within ``sim.end.arrive_radius_m``
+  of the fault;
+* ``stalled``: the same stop, but farther from the fault (the robot gave up elsewhere);
+* ``timeout``: ``sim.time_limit_s`` reached.
+
+``success`` in metrics.json is ``outcome == "arrived"`` (the paper's criterion: within
+30 cm of the fault point, no collision, when the scenario sets arrive_radius_m 0.3).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from . import sensing
+from .controller import NAVIGATION, Decision, HierarchicalController
+from .hierarchy import Hierarchy, load_hierarchy
+from .robot import Robot
+from .world import World
+
+ProgressCallback = Callable[[float, float], None]  # (simulated time, time limit), seconds
+
+
+@dataclass
+class Sample:
+    """One row of trajectory.csv: the state at t and the command decided at t."""
+
+    t: float
+    x: float
+    y: float
+    heading: float
+    speed: float
+    steering: float
+    acceleration_cmd: float
+    steering_cmd: float
+    yaw_rate: float
+    decision: Decision
+
+
+@dataclass
+class RunResult:
+    world: World
+    outcome: str
+    samples: list[Sample]
+    obstacle_paths: dict[str, list[tuple[float, float]]]
+    min_obstacle_clearance: dict[str, float]
+    min_equipment_clearance: float
+    final_fault_distance: float
+    duration: float
+    steps: int
+    mode_switches: int
+    robot: Robot  # at the end of the run
+    metrics: dict = field(default_factory=dict)
+
+
+class Simulation:
+    def __init__(self, world: World, hierarchy: Hierarchy | None = None):
+        self.world = world
+        self.hierarchy = hierarchy or load_hierarchy(world.hierarchy_path)
+        self.controller = HierarchicalController(self.hierarchy)
+        self.robot = Robot.at_centre(world.profile, *world.start)
+        self.rng = np.random.default_rng(world.seed)
+        self.t = 0.0
+
+    def perceive(self) -> sensing.Perception:
+        w, r = self.world, self.robot
+        body = r.footprint()
+        centre = (body.cx, body.cy)
+        raw = sensing.sound_intensities(centre, body.heading, w.fault, w.fault_strength,
+                                        noise_rel=w.microphone_noise_rel, rng=self.rng)
+        return sensing.Perception(
+            t=self.t,
+            heading=body.heading,
+            speed=r.state.speed,
+            velocity=r.velocity(),
+            intensities=sensing.normalised(raw),
+            equipment=sensing.nearest_equipment(centre, body.heading, w.equipment, w.protection_margin),
+            obstacles=tuple(sensing.observe_obstacle(o, self.t, body) for o in w.obstacles),
+        )
+
+    def clearances(self) -> tuple[float, dict[str, float]]:
+        body = self.robot.footprint()
+        equipment = sensing.equipment_clearance(body, self.world.equipment)
+        obstacles = {}
+        for o in self.world.obstacles:
+            ox, oy = o.position(self.t)
+            obstacles[o.name] = sensing.geometry.rectangle_circle_clearance(body, ox, oy, o.radius)
+        return equipment, obstacles
+
+    def fault_distance(self) -> float:
+        fx, fy = self.robot.front_centre()
+        return math.hypot(fx - self.world.fault[0], fy - self.world.fault[1])
+
+
+def run(world: World, *, hierarchy: Hierarchy | None = None, progress: ProgressCallback | None = None) -> RunResult:
+    """Simulate ``world`` to its end; nothing is written (see :func:`write_outputs`)."""
+    sim = Simulation(world, hierarchy)
+    samples: list[Sample] = []
+    paths = {o.name: [o.position(0.0)] for o in world.obstacles}
+    min_equipment, min_obstacles = sim.clearances()
+    stopped_since: float | None = None
+    outcome = "timeout"
+    steps = 0
+    n_steps = int(round(world.time_limit / world.step))
+    for steps in range(1, n_steps + 1):
+        command, decision = sim.controller.decide(sim.perceive())
+        s = sim.robot.state
+        limited = sim.robot.limit(command)
+        samples.append(Sample(sim.t, *sim.robot.centre(), s.heading, s.speed, s.steering,
+                              limited.acceleration, limited.steering,
+                              s.speed * math.tan(s.steering) / world.profile.wheelbase_m, decision))
+        sim.robot.step(command, world.step)
+        sim.t = steps * world.step
+        for o in world.obstacles:
+            paths[o.name].append(o.position(sim.t))
+        equipment, obstacles = sim.clearances()
+        min_equipment = min(min_equipment, equipment)
+        for name, gap in obstacles.items():
+            min_obstacles[name] = min(min_obstacles[name], gap)
+        if progress is not None:
+            progress(sim.t, world.time_limit)
+        if equipment <= 0.0 or any(g <= 0.0 for g in obstacles.values()):
+            outcome = "collision"
+            break
+        if sim.robot.state.speed < world.end.stopped_speed:
+            stopped_since = sim.t if stopped_since is None else stopped_since
+        else:
+            stopped_since = None
+        if stopped_since is not None and sim.t - stopped_since >= world.end.stopped_for - 1e-9:
+            outcome = "arrived" if sim.fault_distance() <= world.end.arrive_radius else "stalled"
+            break
+    modes = [x.decision.mode for x in samples]
+    result = RunResult(
+        world=world,
+        outcome=outcome,
+        samples=samples,
+        obstacle_paths=paths,
+        min_obstacle_clearance=min_obstacles,
+        min_equipment_clearance=min_equipment,
+        final_fault_distance=sim.fault_distance(),
+        duration=sim.t,
+        steps=steps,
+        mode_switches=sum(1 for a, b in zip(modes, modes[1:]) if a != b),
+        robot=sim.robot,
+    )
+    result.metrics = metrics_of(result)
+    return result
+
+
+def metrics_of(r: RunResult) -> dict:
+    modes = [x.decision.mode for x in r.samples]
+    time_in = {m: round(modes.count(m) * r.world.step, 6) for m in sorted(set(modes))}
+    cx, cy = r.robot.centre()
+    return {
+        "scenario": r.world.name,
+        "outcome": r.outcome,
+        "success": r.outcome == "arrived",
+        "final_fault_distance_m": r.final_fault_distance,
+        "min_equipment_clearance_m": r.min_equipment_clearance,
+        "min_obstacle_clearance_m": {
+            "overall": min(r.min_obstacle_clearance.values()) if r.min_obstacle_clearance else None,
+            "per_obstacle": dict(r.min_obstacle_clearance),
+        },
+        "duration_s": r.duration,
+        "steps": r.steps,
+        "mode_switches": r.mode_switches,
+        "time_in_mode_s": time_in,
+        "avoidance_triggered": any(m != NAVIGATION for m in modes),
+        "final_pose": {"x": cx, "y": cy, "heading_deg": math.degrees(r.robot.state.heading),
+                       "speed_mps": r.robot.state.speed},
+        "reference": r.world.reference,
+    }
+
+
+TRAJECTORY_COLUMNS = (
+    "t_s", "x_m", "y_m", "heading_deg", "v_mps", "steering_deg", "a_cmd_mps2", "steering_cmd_deg",
+    "yaw_rate_degps", "mode", "priority_obstacle", "necessity", "theta_fault_deg", "d_boundary_m",
+)
+
+
+def write_trajectory(result: RunResult, path: Path) -> None:
+    names = [o.name for o in result.world.obstacles]
+    with path.open("w", newline="", encoding="utf-8") as f:
+        writer = csv.writer(f)
+        writer.writerow(list(TRAJECTORY_COLUMNS) + [f"urgency_{n}" for n in names])
+        for s in result.samples:
+            d = s.decision
+            urgencies = d.urgencies
+            writer.writerow([
+                f"{s.t:.4f}", f"{s.x:.5f}", f"{s.y:.5f}", f"{math.degrees(s.heading):.3f}", f"{s.speed:.5f}",
+                f"{math.degrees(s.steering):.3f}", f"{s.acceleration_cmd:.5f}", f"{math.degrees(s.steering_cmd):.3f}",
+                f"{math.degrees(s.yaw_rate):.3f}", d.mode, d.priority or "", f"{d.necessity:.4f}",
+                f"{d.theta_fault:.3f}", f"{d.d_boundary:.4f}",
+            ] + [f"{urgencies[n]:.4f}" for n in names])
+
+
+def write_outputs(result: RunResult, out_dir: str | Path, *, gif: bool = False) -> dict[str, Path]:
+    """metrics.json, trajectory.csv, the PNG panels and optionally an animation."""
+    from . import plots  # matplotlib only when outputs are written
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    files = {"metrics": out / "metrics.json", "trajectory": out / "trajectory.csv"}
+    files["metrics"].write_text(json.dumps(result.metrics, indent=2) + "\n", encoding="utf-8")
+    write_trajectory(result, files["trajectory"])
+    files.update(plots.write_panels(result, out))
+    if gif:
+        files["animation"] = plots.write_animation(result, out / "run.gif")
+    return files
+
+
+def run_scenario(world: World, out_dir: str | Path, *, progress: ProgressCallback | None = None,
+                 gif: bool = False) -> RunResult:
+    """Run and write everything into ``out_dir``: what the CLI's ``run`` command needs."""
+    result = run(world, progress=progress)
+    write_outputs(result, out_dir, gif=gif)
+    return result

@@ -1,0 +1,157 @@
+"""What the robot senses: the fault's sound per microphone, the nearest equipment, obstacles.
+
+The paper assumes "the sound intensity of the fault source is available" and gives no
+sound field; this one is a modelling choice (GAP in TABLES.md), kept simple and stated:
+
+* The fault is a point source of power ``strength``; intensity falls with the inverse
+  square of the distance (free field), with distances below ``NEAR_FIELD_M`` held at
+  it so that the field stays finite at the source.
+* 16 microphones sit on a ring of radius ``ARRAY_RADIUS_M`` around the footprint
+  centre, facing outwards every 22.5° in the contract's order F, SL, ..., SR (F = 0°,
+  angles counter-clockwise = left). Each has a cardioid gain ``(1 + cos α) / 2``, α the
+  angle between its axis and the direction to the source, so the microphone facing
+  the source hears most and the one facing away hears nothing.
+* Optional multiplicative Gaussian noise (relative standard deviation from the world
+  file), drawn from the scenario's seeded generator, clipped at zero.
+
+Distances to obstacles are given both centre-to-centre and as the clearance between
+the robot's footprint and the obstacle's circle; the controller's hierarchy file
+chooses which one is ``d_obs``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import geometry
+from .geometry import Rectangle
+from .world import Obstacle, Wall
+
+MICROPHONES: tuple[str, ...] = (
+    "F", "SL", "ML", "BL", "L", "BBL", "BML", "BSL", "B", "BSR", "BMR", "BBR", "R", "BR", "MR", "SR",
+)
+MICROPHONE_SPACING_RAD = math.radians(22.5)
+ARRAY_RADIUS_M = 0.09  # just inside the 190 mm wide body
+NEAR_FIELD_M = 0.05
+
+
+def microphone_axis(index: int) -> float:
+    """Axis of microphone ``index`` in the robot frame (rad, 0 = ahead, + = left)."""
+    return index * MICROPHONE_SPACING_RAD
+
+
+def cardioid_gain(off_axis_rad: float) -> float:
+    return 0.5 * (1.0 + math.cos(off_axis_rad))
+
+
+def sound_intensities(
+    centre: tuple[float, float],
+    heading: float,
+    source: tuple[float, float],
+    strength: float,
+    *,
+    noise_rel: float = 0.0,
+    rng: np.random.Generator | None = None,
+) -> dict[str, float]:
+    """Raw intensity S_j at each microphone (world units of power per m²)."""
+    values = {}
+    for j, label in enumerate(MICROPHONES):
+        axis = heading + microphone_axis(j)
+        mx = centre[0] + ARRAY_RADIUS_M * math.cos(axis)
+        my = centre[1] + ARRAY_RADIUS_M * math.sin(axis)
+        dx, dy = source[0] - mx, source[1] - my
+        r = max(math.hypot(dx, dy), NEAR_FIELD_M)
+        off_axis = math.atan2(dy, dx) - axis
+        values[label] = strength / (r * r) * cardioid_gain(off_axis)
+    if noise_rel > 0.0:
+        if rng is None:
+            raise ValueError("microphone noise needs the scenario's random generator")
+        for label in values:
+            values[label] = max(0.0, values[label] * (1.0 + noise_rel * rng.standard_normal()))
+    return values
+
+
+def normalised(intensities: dict[str, float]) -> dict[str, float]:
+    """I_j = S_j / S_max (paper Sec. 3.2)."""
+    peak = max(intensities.values())
+    if peak <= 0.0:
+        raise ValueError("no microphone hears the fault")
+    return {label: s / peak for label, s in intensities.items()}
+
+
+@dataclass(frozen=True)
+class EquipmentView:
+    """Nearest equipment: distances from the centre of mass, bearing in the robot frame."""
+
+    wall: str
+    distance: float              # centre of mass to the equipment surface
+    boundary_distance: float     # to the protection boundary (0 inside it)
+    bearing: float               # rad, robot frame, toward the nearest equipment point
+
+
+def nearest_equipment(
+    centre: tuple[float, float], heading: float, equipment: tuple[Wall, ...], margin: float
+) -> EquipmentView:
+    best = None
+    for wall in equipment:
+        px, py = geometry.closest_point_on_segment(*centre, wall.a, wall.b)
+        d = math.hypot(px - centre[0], py - centre[1])
+        if best is None or d < best[1]:
+            best = (wall.name, d, (px, py))
+    name, d, (px, py) = best
+    bearing = _wrap_pi(math.atan2(py - centre[1], px - centre[0]) - heading)
+    return EquipmentView(name, d, max(0.0, d - margin), bearing)
+
+
+def equipment_clearance(body: Rectangle, equipment: tuple[Wall, ...]) -> float:
+    """Smallest gap between the footprint and any equipment wall."""
+    return min(geometry.rectangle_segment_clearance(body, w.a, w.b) for w in equipment)
+
+
+@dataclass(frozen=True)
+class ObstacleView:
+    name: str
+    radius: float
+    position: tuple[float, float]          # world
+    velocity: tuple[float, float]          # world, m/s
+    centre_distance: float                 # robot centre of mass to obstacle centre
+    clearance: float                       # footprint to obstacle surface
+    bearing: float                         # rad, robot frame
+
+    @property
+    def speed(self) -> float:
+        return math.hypot(*self.velocity)
+
+
+def observe_obstacle(obstacle: Obstacle, t: float, body: Rectangle) -> ObstacleView:
+    x, y = obstacle.position(t)
+    centre = (body.cx, body.cy)
+    return ObstacleView(
+        name=obstacle.name,
+        radius=obstacle.radius,
+        position=(x, y),
+        velocity=obstacle.velocity(t),
+        centre_distance=math.hypot(x - centre[0], y - centre[1]),
+        clearance=geometry.rectangle_circle_clearance(body, x, y, obstacle.radius),
+        bearing=_wrap_pi(math.atan2(y - centre[1], x - centre[0]) - body.heading),
+    )
+
+
+@dataclass(frozen=True)
+class Perception:
+    """Everything the controller may use at one instant."""
+
+    t: float
+    heading: float                       # own heading, world (rad) — for velocity directions
+    speed: float
+    velocity: tuple[float, float]        # own velocity, world
+    intensities: dict[str, float]        # normalised I_j
+    equipment: EquipmentView
+    obstacles: tuple[ObstacleView, ...]
+
+
+def _wrap_pi(angle: float) -> float:
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi

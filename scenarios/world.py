@@ -1,0 +1,422 @@
+"""The world file: schema, validation with file:line errors, and the simulated cell.
+
+A world file names one scenario: the cell and which of its walls are equipment, the
+fault on the equipment, the robot and where it starts, the obstacles and how they
+move, the controller hierarchy and the simulation settings. Distances are metres,
+times seconds, speeds m/s; angles a person writes are degrees in ``*_deg`` fields and
+are converted to radians here, once.
+
+Coordinates: x to the right, y up, origin at the cell's bottom-left corner; a heading
+of 90° faces up (+y). Walls are named ``left`` (x = 0), ``right`` (x = width),
+``bottom`` (y = 0) and ``top`` (y = height). Walls that are not equipment are open
+(the inspection route): they neither collide nor count for ``d_boundary``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from fuzzyspec.errors import Location, Problem, SpecError, did_you_mean
+from fuzzyspec.source import Document, read_document
+from fuzzyspec.validation import validate
+
+from . import geometry
+from .robot import PROFILES, RobotProfile, footprint_of, Robot
+
+WallName = Literal["left", "right", "bottom", "top"]
+BUILTIN_PREFIX = "builtin:"
+# A fault point must lie on an equipment surface; 1 mm absorbs decimal round-off.
+ON_WALL_TOLERANCE_M = 1e-3
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class PointSpec(_Strict):
+    x: float = Field(allow_inf_nan=False)
+    y: float = Field(allow_inf_nan=False)
+
+
+class PoseSpec(PointSpec):
+    heading_deg: float = Field(allow_inf_nan=False)
+
+
+class CellSpec(_Strict):
+    width_m: float = Field(gt=0, allow_inf_nan=False)
+    height_m: float = Field(gt=0, allow_inf_nan=False)
+    equipment_walls: list[WallName] = Field(min_length=1)
+    protection_margin_m: float = Field(ge=0, allow_inf_nan=False)
+
+    @model_validator(mode="after")
+    def _walls_once(self) -> "CellSpec":
+        repeated = sorted({w for w in self.equipment_walls if self.equipment_walls.count(w) > 1})
+        if repeated:
+            raise ValueError(f"equipment wall listed twice: {', '.join(repeated)}")
+        return self
+
+
+class FaultSpec(_Strict):
+    position: PointSpec
+    strength: float = Field(gt=0, allow_inf_nan=False, description="source power, arbitrary units")
+
+
+class SensingSpec(_Strict):
+    microphone_noise_rel: float = Field(ge=0, allow_inf_nan=False)
+
+
+class RobotSpec(_Strict):
+    profile: str
+    start: PoseSpec
+
+
+class WaypointSpec(_Strict):
+    t_s: float = Field(ge=0, allow_inf_nan=False)
+    x: float = Field(allow_inf_nan=False)
+    y: float = Field(allow_inf_nan=False)
+
+
+class MotionSpec(_Strict):
+    """Either a constant velocity between start_s and stop_s, or timed way-points."""
+
+    velocity_mps: PointSpec | None = None
+    start_s: float | None = Field(default=None, ge=0, allow_inf_nan=False)
+    stop_s: float | None = Field(default=None, gt=0, allow_inf_nan=False)
+    waypoints: list[WaypointSpec] | None = Field(default=None, min_length=2)
+
+    @model_validator(mode="after")
+    def _one_kind(self) -> "MotionSpec":
+        if (self.velocity_mps is None) == (self.waypoints is None):
+            raise ValueError("give exactly one of 'velocity_mps' (with start_s, stop_s) or 'waypoints'")
+        if self.velocity_mps is not None:
+            if self.start_s is None or self.stop_s is None:
+                raise ValueError("a velocity motion needs 'start_s' and 'stop_s' (when it starts and stops moving)")
+            if self.stop_s <= self.start_s:
+                raise ValueError(f"stop_s ({self.stop_s}) must be after start_s ({self.start_s})")
+        else:
+            if self.start_s is not None or self.stop_s is not None:
+                raise ValueError("way-point motion takes its start and stop from the way-point times; remove start_s/stop_s")
+            times = [w.t_s for w in self.waypoints]
+            if any(b <= a for a, b in zip(times, times[1:])):
+                raise ValueError(f"way-point times must increase strictly (got {times})")
+        return self
+
+
+class ObstacleSpec(_Strict):
+    radius_m: float = Field(gt=0, allow_inf_nan=False)
+    position: PointSpec | None = None
+    motion: MotionSpec | None = None
+
+    @model_validator(mode="after")
+    def _has_position(self) -> "ObstacleSpec":
+        by_waypoints = self.motion is not None and self.motion.waypoints is not None
+        if by_waypoints and self.position is not None:
+            raise ValueError("an obstacle moving along way-points starts at its first way-point; remove 'position'")
+        if not by_waypoints and self.position is None:
+            raise ValueError("missing required key 'position'")
+        return self
+
+
+class ControllerSpec(_Strict):
+    hierarchy: str = Field(min_length=1)
+
+
+class EndSpec(_Strict):
+    arrive_radius_m: float = Field(gt=0, allow_inf_nan=False)
+    stopped_speed_mps: float = Field(gt=0, allow_inf_nan=False)
+    stopped_for_s: float = Field(gt=0, allow_inf_nan=False)
+
+
+class SimSpec(_Strict):
+    step_s: float = Field(gt=0, allow_inf_nan=False)
+    time_limit_s: float = Field(gt=0, allow_inf_nan=False)
+    end: EndSpec
+
+    @model_validator(mode="after")
+    def _limit_after_step(self) -> "SimSpec":
+        if self.time_limit_s < self.step_s:
+            raise ValueError(f"time_limit_s ({self.time_limit_s}) is shorter than one step ({self.step_s})")
+        return self
+
+
+class ReferenceSpec(_Strict):
+    """Figures the paper reports for this scenario (compared, never used to steer)."""
+
+    source: str
+    min_obstacle_clearance_m: float | dict[str, float] | None = None
+    min_equipment_clearance_m: float | None = None
+    final_fault_distance_m: float | None = None
+    note: str | None = None
+
+
+class WorldFile(_Strict):
+    schema_version: Literal[1]
+    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$")
+    description: str
+    seed: int
+    world: CellSpec
+    fault: FaultSpec
+    sensing: SensingSpec
+    robot: RobotSpec
+    obstacles: dict[str, ObstacleSpec] = Field(default_factory=dict)
+    controller: ControllerSpec
+    sim: SimSpec
+    reference: ReferenceSpec | None = None
+
+
+# ---------------------------------------------------------------------------------
+# The runtime world (SI, radians)
+
+
+@dataclass(frozen=True)
+class Wall:
+    name: str
+    a: tuple[float, float]
+    b: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class Motion:
+    """Piecewise-linear path: the obstacle is at ``points[i]`` at ``times[i]``.
+
+    Before the first time it waits at the first point, after the last it stays at the
+    last; in between it moves at constant speed along each leg.
+    """
+
+    times: tuple[float, ...]
+    points: tuple[tuple[float, float], ...]
+
+    def position(self, t: float) -> tuple[float, float]:
+        i = self._leg(t)
+        if i is None:
+            return self.points[0] if t <= self.times[0] else self.points[-1]
+        (t0, t1), (p0, p1) = self.times[i : i + 2], self.points[i : i + 2]
+        f = (t - t0) / (t1 - t0)
+        return p0[0] + f * (p1[0] - p0[0]), p0[1] + f * (p1[1] - p0[1])
+
+    def velocity(self, t: float) -> tuple[float, float]:
+        i = self._leg(t)
+        if i is None:
+            return 0.0, 0.0
+        (t0, t1), (p0, p1) = self.times[i : i + 2], self.points[i : i + 2]
+        return (p1[0] - p0[0]) / (t1 - t0), (p1[1] - p0[1]) / (t1 - t0)
+
+    def _leg(self, t: float) -> int | None:
+        """The leg being travelled at t (half-open [t_i, t_i+1)), or None when still."""
+        for i in range(len(self.times) - 1):
+            if self.times[i] <= t < self.times[i + 1]:
+                return i
+        return None
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    name: str
+    radius: float
+    motion: Motion
+
+    def position(self, t: float) -> tuple[float, float]:
+        return self.motion.position(t)
+
+    def velocity(self, t: float) -> tuple[float, float]:
+        return self.motion.velocity(t)
+
+    def path_times(self) -> tuple[float, ...]:
+        return self.motion.times
+
+
+@dataclass(frozen=True)
+class EndCondition:
+    arrive_radius: float
+    stopped_speed: float
+    stopped_for: float
+
+
+@dataclass(frozen=True)
+class World:
+    name: str
+    description: str
+    source: str
+    seed: int
+    width: float
+    height: float
+    equipment: tuple[Wall, ...]
+    protection_margin: float
+    fault: tuple[float, float]
+    fault_strength: float
+    microphone_noise_rel: float
+    profile: RobotProfile
+    start: tuple[float, float, float]  # footprint centre x, y and heading (rad)
+    obstacles: tuple[Obstacle, ...]
+    hierarchy_path: Path
+    step: float
+    time_limit: float
+    end: EndCondition
+    reference: dict[str, Any] | None = None
+    spec: WorldFile | None = field(default=None, repr=False, compare=False)
+
+
+def cell_walls(width: float, height: float) -> dict[str, Wall]:
+    return {
+        "left": Wall("left", (0.0, 0.0), (0.0, height)),
+        "right": Wall("right", (width, 0.0), (width, height)),
+        "bottom": Wall("bottom", (0.0, 0.0), (width, 0.0)),
+        "top": Wall("top", (0.0, height), (width, height)),
+    }
+
+
+def motion_of(spec: ObstacleSpec) -> Motion:
+    if spec.motion is None:
+        p = (spec.position.x, spec.position.y)
+        return Motion((0.0,), (p,))
+    m = spec.motion
+    if m.waypoints is not None:
+        return Motion(tuple(w.t_s for w in m.waypoints), tuple((w.x, w.y) for w in m.waypoints))
+    p0 = (spec.position.x, spec.position.y)
+    moving = m.stop_s - m.start_s
+    p1 = (p0[0] + m.velocity_mps.x * moving, p0[1] + m.velocity_mps.y * moving)
+    return Motion((m.start_s, m.stop_s), (p0, p1))
+
+
+# ---------------------------------------------------------------------------------
+# Loading
+
+
+def load_world(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> World:
+    """Read, override (``path=value``), validate and check a world file."""
+    from .overrides import apply_overrides  # local: overrides imports SpecError helpers only
+
+    doc = read_document(path)
+    if not isinstance(doc.data, dict):
+        raise SpecError([doc.problem((), "a world file must be a mapping of keys (schema_version, name, world, ...)")])
+    overridden = apply_overrides(doc.data, list(overrides))
+    try:
+        spec = validate(doc, WorldFile)
+    except SpecError as exc:
+        raise SpecError([_blame_override(p, doc, overridden) for p in exc.problems]) from None
+    return build_world(spec, doc, Path(path), overridden)
+
+
+def _blame_override(problem: Problem, doc: Document, overridden: dict[tuple, str]) -> Problem:
+    """A problem in a value set on the command line points at that ``--set``."""
+    for path, text in overridden.items():
+        if problem.location == doc.location(path) or problem.location == doc.location(path, key=True):
+            return Problem(Location(f"--set {text}"), problem.message)
+    return problem
+
+
+def build_world(spec: WorldFile, doc: Document, path: Path, overridden: dict[tuple, str] | None = None) -> World:
+    """Check what the schema cannot (geometry, files) and build the runtime world."""
+    overridden = overridden or {}
+    problems: list[Problem] = []
+
+    def problem(where: tuple, message: str, *, key: bool = False) -> None:
+        problems.append(_blame_override(doc.problem(where, message, key=key), doc, overridden))
+
+    walls = cell_walls(spec.world.width_m, spec.world.height_m)
+    equipment = tuple(walls[w] for w in spec.world.equipment_walls)
+
+    profile = PROFILES.get(spec.robot.profile)
+    if profile is None:
+        problem(("robot", "profile"), f"unknown robot profile '{spec.robot.profile}'"
+                f"{did_you_mean(spec.robot.profile, PROFILES)}; known: {', '.join(sorted(PROFILES))}")
+
+    fault = (spec.fault.position.x, spec.fault.position.y)
+    _check_fault_on_equipment(fault, equipment, walls, problem)
+
+    obstacles = tuple(Obstacle(name, o.radius_m, motion_of(o)) for name, o in spec.obstacles.items())
+    for obstacle in obstacles:
+        _check_obstacle_clear_of_equipment(obstacle, equipment, spec.obstacles[obstacle.name], problem)
+
+    start = (spec.robot.start.x, spec.robot.start.y, math.radians(spec.robot.start.heading_deg))
+    if profile is not None:
+        _check_start(profile, start, obstacles, equipment, problem)
+
+    hierarchy = resolve_hierarchy(spec.controller.hierarchy, path.parent)
+    if not hierarchy.is_file():
+        problem(("controller", "hierarchy"), f"hierarchy file not found: {hierarchy}")
+
+    if problems:
+        raise SpecError(problems)
+    return World(
+        name=spec.name,
+        description=spec.description,
+        source=str(path),
+        seed=spec.seed,
+        width=spec.world.width_m,
+        height=spec.world.height_m,
+        equipment=equipment,
+        protection_margin=spec.world.protection_margin_m,
+        fault=fault,
+        fault_strength=spec.fault.strength,
+        microphone_noise_rel=spec.sensing.microphone_noise_rel,
+        profile=profile,
+        start=start,
+        obstacles=obstacles,
+        hierarchy_path=hierarchy,
+        step=spec.sim.step_s,
+        time_limit=spec.sim.time_limit_s,
+        end=EndCondition(spec.sim.end.arrive_radius_m, spec.sim.end.stopped_speed_mps, spec.sim.end.stopped_for_s),
+        reference=spec.reference.model_dump(exclude_none=True) if spec.reference else None,
+        spec=spec,
+    )
+
+
+def resolve_hierarchy(text: str, base: Path) -> Path:
+    """``builtin:NAME`` → the shipped ``rulebases/NAME.yaml``; otherwise relative to ``base``."""
+    if text.startswith(BUILTIN_PREFIX):
+        name = text[len(BUILTIN_PREFIX):]
+        return Path(str(resources.files("fuzzy_diag.rulebases").joinpath(f"{name}.yaml")))
+    p = Path(text)
+    return p if p.is_absolute() else base / p
+
+
+def _check_fault_on_equipment(fault, equipment, walls, problem) -> None:
+    gaps = {w.name: geometry.point_segment_distance(*fault, w.a, w.b) for w in equipment}
+    nearest = min(gaps, key=gaps.get)
+    if gaps[nearest] > ON_WALL_TOLERANCE_M:
+        names = ", ".join(w.name for w in equipment)
+        problem(("fault", "position"), f"the fault ({fault[0]:g}, {fault[1]:g}) is not on equipment: the nearest "
+                f"equipment wall, '{nearest}', is {gaps[nearest]:.3f} m away (equipment walls: {names})")
+
+
+def _sample_times(obstacle: Obstacle) -> list[float]:
+    """Times covering an obstacle's whole path finely enough to catch a wall crossing."""
+    times = obstacle.path_times()
+    samples = list(times)
+    for t0, t1 in zip(times, times[1:]):
+        samples += [t0 + (t1 - t0) * k / 50 for k in range(1, 50)]
+    return samples
+
+
+def _check_obstacle_clear_of_equipment(obstacle, equipment, spec: ObstacleSpec, problem) -> None:
+    where = ("obstacles", obstacle.name, "motion" if spec.motion is not None else "position")
+    for t in _sample_times(obstacle):
+        x, y = obstacle.position(t)
+        for wall in equipment:
+            gap = geometry.circle_segment_clearance(x, y, obstacle.radius, wall.a, wall.b)
+            if gap < 0:
+                when = "" if spec.motion is None else f" at t = {t:g} s"
+                problem(where, f"obstacle '{obstacle.name}' (r {obstacle.radius:g} m at ({x:g}, {y:g})){when} "
+                        f"reaches into the '{wall.name}' equipment wall by {-gap:.3f} m")
+                return
+
+
+def _check_start(profile, start, obstacles, equipment, problem) -> None:
+    robot = Robot.at_centre(profile, *start)
+    body = footprint_of(profile, robot.state)
+    for obstacle in obstacles:
+        ox, oy = obstacle.position(0.0)
+        gap = geometry.rectangle_circle_clearance(body, ox, oy, obstacle.radius)
+        if gap <= 0:
+            problem(("robot", "start"), f"the robot starts inside obstacle '{obstacle.name}' "
+                    f"(its footprint overlaps the obstacle at t = 0 by {-gap:.3f} m)")
+    for wall in equipment:
+        if geometry.rectangle_segment_clearance(body, wall.a, wall.b) <= 0:
+            problem(("robot", "start"), f"the robot's footprint at the start touches the '{wall.name}' equipment wall")
