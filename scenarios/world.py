@@ -27,7 +27,8 @@ from fuzzyspec.source import Document, read_document
 from fuzzyspec.validation import validate
 
 from . import geometry
-from .robot import PROFILES, RobotProfile, footprint_of, Robot
+from .overrides import apply_overrides
+from .robot import PROFILES, Robot, RobotProfile, footprint_of
 
 WallName = Literal["left", "right", "bottom", "top"]
 BUILTIN_PREFIX = "builtin:"
@@ -290,34 +291,42 @@ def motion_of(spec: ObstacleSpec) -> Motion:
 
 def load_world(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> World:
     """Read, override (``path=value``), validate and check a world file."""
-    from .overrides import apply_overrides  # local: overrides imports SpecError helpers only
-
     doc = read_document(path)
     if not isinstance(doc.data, dict):
         raise SpecError([doc.problem((), "a world file must be a mapping of keys (schema_version, name, world, ...)")])
     overridden = apply_overrides(doc.data, list(overrides))
-    try:
-        spec = validate(doc, WorldFile)
-    except SpecError as exc:
-        raise SpecError([_blame_override(p, doc, overridden) for p in exc.problems]) from None
-    return build_world(spec, doc, Path(path), overridden)
+    doc = OverriddenDocument(doc.file, doc.data, doc.value_positions, doc.key_positions, overridden=overridden)
+    spec = validate(doc, WorldFile)
+    return build_world(spec, doc, Path(path))
 
 
-def _blame_override(problem: Problem, doc: Document, overridden: dict[tuple, str]) -> Problem:
-    """A problem in a value set on the command line points at that ``--set``."""
-    for path, text in overridden.items():
-        if problem.location == doc.location(path) or problem.location == doc.location(path, key=True):
-            return Problem(Location(f"--set {text}"), problem.message)
-    return problem
+@dataclass
+class OverriddenDocument(Document):
+    """A document some of whose values came from ``--set``: problems there point at the ``--set``."""
+
+    overridden: dict[tuple, str] = field(default_factory=dict)
+
+    def location(self, path, *, key: bool = False) -> Location:
+        path = tuple(path)
+        for where, text in self.overridden.items():
+            if path[: len(where)] == where:
+                return Location(f"--set {text}")
+        return super().location(path, key=key)
+
+    def problem(self, path, message: str, *, key: bool = False) -> Problem:
+        path = tuple(path)
+        below = [text for where, text in self.overridden.items() if where[: len(path)] == path and where != path]
+        if below:
+            message += " (after --set " + ", --set ".join(below) + ")"
+        return Problem(self.location(path, key=key), message)
 
 
-def build_world(spec: WorldFile, doc: Document, path: Path, overridden: dict[tuple, str] | None = None) -> World:
+def build_world(spec: WorldFile, doc: Document, path: Path) -> World:
     """Check what the schema cannot (geometry, files) and build the runtime world."""
-    overridden = overridden or {}
     problems: list[Problem] = []
 
     def problem(where: tuple, message: str, *, key: bool = False) -> None:
-        problems.append(_blame_override(doc.problem(where, message, key=key), doc, overridden))
+        problems.append(doc.problem(where, message, key=key))
 
     walls = cell_walls(spec.world.width_m, spec.world.height_m)
     equipment = tuple(walls[w] for w in spec.world.equipment_walls)

@@ -1,0 +1,188 @@
+"""Figures of a run in the manner of the paper's Figures 26–36 (matplotlib, Agg).
+
+trajectory.png: the cell with equipment walls, the protection boundary, the fault,
+the obstacles and their paths, the robot's path coloured by mode and its footprint
+every few seconds. speed.png and steering.png: over time, with avoidance intervals
+shaded. summary.png: the three side by side.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Circle, Polygon  # noqa: E402
+
+from .controller import AVOID_DYNAMIC, AVOID_STATIC, NAVIGATION  # noqa: E402
+from .robot import footprint_of, RobotState  # noqa: E402
+
+MODE_COLOURS = {NAVIGATION: "tab:blue", AVOID_STATIC: "tab:red", AVOID_DYNAMIC: "tab:orange"}
+MODE_LABELS = {NAVIGATION: "navigation", AVOID_STATIC: "static avoidance", AVOID_DYNAMIC: "dynamic avoidance"}
+OBSTACLE_COLOURS = ["tab:purple", "tab:green", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"]
+FOOTPRINT_EVERY_S = 3.0
+
+
+def _footprint_polygon(result, sample, **style) -> Polygon:
+    profile = result.world.profile
+    off = profile.centre_ahead_of_rear_axle_m
+    rear = RobotState(sample.x - off * math.cos(sample.heading), sample.y - off * math.sin(sample.heading),
+                      sample.heading, sample.speed, sample.steering)
+    return Polygon(footprint_of(profile, rear).corners(), closed=True, **style)
+
+
+def draw_cell(ax, result) -> None:
+    w = result.world
+    ax.add_patch(Polygon([(0, 0), (w.width, 0), (w.width, w.height), (0, w.height)], closed=True,
+                         fill=False, edgecolor="0.75", linewidth=0.8))
+    m = w.protection_margin
+    for i, wall in enumerate(w.equipment):
+        (ax0, ay0), (bx, by) = wall.a, wall.b
+        ax.plot([ax0, bx], [ay0, by], color="0.25", linewidth=5, solid_capstyle="butt",
+                label="equipment" if i == 0 else None)
+        # protection boundary: the wall moved m into the cell
+        nx, ny = _inward_normal(wall, w)
+        ax.plot([ax0 + m * nx, bx + m * nx], [ay0 + m * ny, by + m * ny], color="0.35", linestyle="--",
+                linewidth=1, label="protection boundary" if i == 0 else None)
+    ax.plot(*w.fault, marker="*", markersize=16, color="gold", markeredgecolor="black", linestyle="none",
+            label="fault point", zorder=5)
+    ax.set_xlim(-0.2, w.width + 0.2)
+    ax.set_ylim(-0.35, w.height + 0.2)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+
+
+def _inward_normal(wall, w) -> tuple[float, float]:
+    return {"left": (1.0, 0.0), "right": (-1.0, 0.0), "bottom": (0.0, 1.0), "top": (0.0, -1.0)}[wall.name]
+
+
+def draw_trajectory(ax, result) -> None:
+    draw_cell(ax, result)
+    samples = result.samples
+    for k, o in enumerate(result.world.obstacles):
+        colour = OBSTACLE_COLOURS[k % len(OBSTACLE_COLOURS)]
+        path = result.obstacle_paths[o.name]
+        xs, ys = zip(*path)
+        moves = len(set(path)) > 1
+        if moves:
+            ax.plot(xs, ys, color=colour, linestyle=":", linewidth=1.2)
+            ax.add_patch(Circle(path[0], o.radius, fill=False, edgecolor=colour, linestyle="--", linewidth=1))
+        ax.add_patch(Circle(path[-1], o.radius, facecolor=colour, alpha=0.35, edgecolor=colour,
+                            label=f"obstacle {o.name}" + (" (moving)" if moves else "")))
+    # the robot's path, coloured by mode
+    seen = set()
+    for a, b in zip(samples, samples[1:]):
+        mode = a.decision.mode
+        label = MODE_LABELS[mode] if mode not in seen else None
+        seen.add(mode)
+        ax.plot([a.x, b.x], [a.y, b.y], color=MODE_COLOURS[mode], linewidth=2, label=label)
+    step = max(1, int(round(FOOTPRINT_EVERY_S / result.world.step)))
+    for s in samples[::step]:
+        ax.add_patch(_footprint_polygon(result, s, fill=False, edgecolor="0.55", linewidth=0.6))
+    final = result.robot
+    ax.add_patch(Polygon(final.footprint().corners(), closed=True, facecolor="tab:blue", alpha=0.3,
+                         edgecolor="tab:blue", label="robot (final)"))
+    fx, fy = final.front_centre()
+    ax.plot(fx, fy, marker="o", markersize=3, color="black")
+    ax.set_title(f"{result.world.name}: {result.outcome}, front centre to fault "
+                 f"{100 * result.final_fault_distance:.1f} cm")
+    ax.legend(loc="lower left", bbox_to_anchor=(1.01, 0.0), fontsize=8, frameon=False)
+
+
+def _shade_avoidance(ax, result) -> None:
+    samples, dt = result.samples, result.world.step
+    start = None
+    for i, s in enumerate(samples + [None]):
+        avoiding = s is not None and s.decision.mode != NAVIGATION
+        if avoiding and start is None:
+            start = (i, s.decision.mode)
+        elif not avoiding and start is not None:
+            i0, mode = start
+            ax.axvspan(samples[i0].t, samples[i - 1].t + dt, color=MODE_COLOURS[mode], alpha=0.12, linewidth=0)
+            start = None
+
+
+def draw_speed(ax, result) -> None:
+    t = [s.t for s in result.samples]
+    ax.plot(t, [s.speed for s in result.samples], color="tab:blue", label="speed v")
+    ax.axhline(0.1, color="0.5", linestyle=":", linewidth=1, label="desired 0.1 m/s")
+    _shade_avoidance(ax, result)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("speed (m/s)")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("speed")
+
+
+def draw_steering(ax, result) -> None:
+    t = [s.t for s in result.samples]
+    lim = math.degrees(result.world.profile.max_steering_rad)
+    ax.plot(t, [math.degrees(s.steering_cmd) for s in result.samples], color="tab:gray", linewidth=1,
+            label="commanded δ_cmd")
+    ax.plot(t, [math.degrees(s.steering) for s in result.samples], color="tab:red", label="wheel angle δ")
+    for y in (lim, -lim):
+        ax.axhline(y, color="0.5", linestyle=":", linewidth=1)
+    _shade_avoidance(ax, result)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("front-wheel steering angle (deg, + = left)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("steering angle")
+
+
+def write_panels(result, out: Path) -> dict[str, Path]:
+    files = {}
+    for name, draw, size in (("trajectory", draw_trajectory, (7.5, 5.5)), ("speed", draw_speed, (6, 3.5)),
+                             ("steering", draw_steering, (6, 3.5))):
+        fig, ax = plt.subplots(figsize=size, layout="constrained")
+        draw(ax, result)
+        files[name + "_png"] = out / f"{name}.png"
+        fig.savefig(files[name + "_png"], dpi=130)
+        plt.close(fig)
+    fig = plt.figure(figsize=(15, 5.2), layout="constrained")
+    grid = fig.add_gridspec(2, 2, width_ratios=[1.3, 1])
+    draw_trajectory(fig.add_subplot(grid[:, 0]), result)
+    draw_speed(fig.add_subplot(grid[0, 1]), result)
+    draw_steering(fig.add_subplot(grid[1, 1]), result)
+    files["summary_png"] = out / "summary.png"
+    fig.savefig(files["summary_png"], dpi=110)
+    plt.close(fig)
+    return files
+
+
+def write_animation(result, path: Path, *, frames: int = 120, fps: int = 15) -> Path:
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    fig, ax = plt.subplots(figsize=(5.5, 5.5), layout="constrained")
+    draw_cell(ax, result)
+    samples = result.samples
+    stride = max(1, len(samples) // frames)
+    picks = samples[::stride] + [samples[-1]]
+    (trail,) = ax.plot([], [], color="tab:blue", linewidth=1.5)
+    body = ax.add_patch(_footprint_polygon(result, picks[0], facecolor="tab:blue", alpha=0.4))
+    discs = []
+    for k, o in enumerate(result.world.obstacles):
+        colour = OBSTACLE_COLOURS[k % len(OBSTACLE_COLOURS)]
+        discs.append((o, ax.add_patch(Circle(o.position(0.0), o.radius, color=colour, alpha=0.4))))
+    label = ax.text(0.02, 0.98, "", transform=ax.transAxes, va="top", fontsize=9)
+
+    def update(i: int):
+        s = picks[i]
+        upto = [p for p in samples if p.t <= s.t]
+        trail.set_data([p.x for p in upto], [p.y for p in upto])
+        body.set_xy(_footprint_polygon(result, s).get_xy())
+        body.set_facecolor(MODE_COLOURS[s.decision.mode])
+        for o, disc in discs:
+            disc.center = o.position(s.t)
+        label.set_text(f"t = {s.t:5.1f} s  {MODE_LABELS[s.decision.mode]}")
+        return [trail, body, label] + [d for _, d in discs]
+
+    anim = FuncAnimation(fig, update, frames=len(picks), blit=False)
+    anim.save(path, writer=PillowWriter(fps=fps))
+    plt.close(fig)
+    return path
