@@ -126,8 +126,9 @@ inputs:
 outputs:
   theta_fault:
     unit: deg
-    range: {min: -180, max: 180}
-    circular: {period: 360}     # weighted circular mean instead of the paper's arithmetic mean
+    # circular: the weighted circular mean instead of the paper's arithmetic mean; the
+    # result is an angle in (-180, 180] (a circular output takes no range).
+    circular: {period: 360}
 
 rules:
   - if: {I_F: heard}

@@ -108,6 +108,10 @@ tables:
       - when: {delta_theta: S}
         cells: {Z: 0, SP: +L4, SN: -L4, MP: +L5, MN: -L5, HP: +L6, HN: -L6}
 
+  # The paper's rows "N, M/S" and "VN, M/S" are written as one row per label with the
+  # same cells: with OR = max, a row [M, S] fires at only 0.5 where S and M cross
+  # (delta_theta = 35 deg) while the "any" rows above fire at full strength, which would
+  # bias the weighted mean; separate rows add up to exactly the N (or VN) membership.
   - name: Table 2
     output: traction
     columns: {input: theta_fault, terms: [Z, SP, SN, MP, MN, HP, HN]}
@@ -118,9 +122,13 @@ tables:
         cells: {Z: P5, SP: P4, SN: P4, MP: P3, MN: P3, HP: P2, HN: P2}
       - when: {d_boundary: N, delta_theta: L}
         cells: {Z: P2, SP: P2, SN: P2, MP: P2, MN: P2, HP: P2, HN: P2}
-      - when: {d_boundary: N, delta_theta: [M, S]}
+      - when: {d_boundary: N, delta_theta: M}
+        cells: {Z: P4, SP: P3, SN: P3, MP: P2, MN: P2, HP: P1, HN: P1}
+      - when: {d_boundary: N, delta_theta: S}
         cells: {Z: P4, SP: P3, SN: P3, MP: P2, MN: P2, HP: P1, HN: P1}
       - when: {d_boundary: VN, delta_theta: L}
         cells: {Z: P1, SP: P1, SN: P1, MP: P1, MN: P1, HP: P1, HN: P1}
-      - when: {d_boundary: VN, delta_theta: [M, S]}
+      - when: {d_boundary: VN, delta_theta: M}
+        cells: {Z: N4, SP: N3, SN: N3, MP: N2, MN: N2, HP: N1, HN: N1}
+      - when: {d_boundary: VN, delta_theta: S}
         cells: {Z: N4, SP: N3, SN: N3, MP: N2, MN: N2, HP: N1, HN: N1}

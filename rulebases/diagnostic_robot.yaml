@@ -1,0 +1,48 @@
+schema_version: 1
+name: diagnostic_robot
+description: >-
+  The paper's hierarchical controller as data (Mu et al., Sensors 2025, 25, 6127,
+  Sections 2 and 5): which rule file plays which role, the switching threshold, the
+  safety-boundary parameters and the equipment protection margin. Loop: fault azimuth
+  from the microphone ring; per obstacle breached level, trend, block -> urgency; the
+  most urgent obstacle -> necessity; necessity >= avoid_threshold -> static or dynamic
+  avoidance (by whether that obstacle moves), otherwise navigation.
+
+rulebases:                         # paths relative to this file
+  fault_azimuth: fault_azimuth.yaml            # circular mean; fault_azimuth_literal.yaml is the paper's literal form, not used
+  navigation: navigation.yaml                  # Tables 1, 2
+  static_avoidance: static_avoidance.yaml      # Tables 3, 4
+  dynamic_avoidance: dynamic_avoidance.yaml    # Tables 5, 6, 7 (7 designed here)
+  necessity: necessity.yaml                    # Table 8
+  urgency: urgency.yaml                        # Table 9
+
+switching:
+  avoid_threshold: 0.5             # T_avoid (paper Section 5.1): between the Med (1/3) and High (2/3) necessity centroids
+  moving_speed_threshold_mps: 0.01 # slower than 1 cm/s (a tenth of the robot's speed) counts as static: the paper does not say
+
+safety_boundary:
+  # R_safe_sta = v_max^2 / (2 a_max) + v_max * t_delay + eps_sensor
+  #            = 0.05 m + 0.05 m + 0.15 m = 0.25 m  (d_obs measured as clearance)
+  # R_safe_dyn = R_safe_sta + k * v_rel^2 / (2 a_max); head-on at 0.1 + 0.1 m/s:
+  #            = 0.25 + 2 * 0.04 / 0.2 = 0.65 m. (The paper's k term is not dimensionally a
+  #            length: with k in s the sum has m and m*s; we use the numbers as the paper
+  #            does, in SI units.)
+  v_max_mps: 0.1        # the configured top speed = the desired 0.1 m/s of every paper test (P6 cruise)
+  a_max_mps2: 0.1       # P6, the largest traction level; also the drag deceleration at 0.1 m/s with zero traction (tau = 1 s), a lower bound on braking
+  t_delay_s: 0.5        # perception + decision + actuation: ~0.1 s sensing, control step, and the steering servo (90 deg/s) reaching 20 deg in ~0.25 s
+  sensor_error_m: 0.15  # ~0.05 m range error of vision at 1-2 m, plus 0.10 m manoeuvring margin (see notes): a tuning value, not a sensor datum
+  k_s: 2.0              # paper Section 4.2.1: k = 2 s
+  distance: clearance   # footprint (429 x 190 mm rectangle) to obstacle surface; the paper's results quote clearances, its formula uses centres, which with a 0.2 m obstacle would breach only after contact for R_safe < 0.42 m
+
+equipment:
+  protection_margin_m: 0.3   # paper Section 3.3.1 (2): the protection boundary is 0.3 m in front of the equipment
+
+notes: >-
+  Why R_safe_sta = 0.25 m: with the avoidance lock L3 = 20 deg (R = 0.69 m) the centre of
+  mass gains the 0.30 m of lateral offset needed to pass a 0.2 m-radius obstacle dead
+  ahead (0.2 m + half the 0.19 m width) after about 0.57 m of travel, i.e. with roughly
+  0.15 m of clearance in front of the bumper (0.215 m ahead of the centre of mass);
+  avoidance is triggered a little outside the boundary (necessity reaches 0.5 at
+  L = d / R_safe of about 1.1 for a blocking, approaching obstacle), and the extra 0.1 m
+  covers the steering-rate lag and the blending of E and PC levels. All four parameters
+  are first choices to be tuned against the scenarios.

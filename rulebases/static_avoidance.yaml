@@ -1,0 +1,177 @@
+schema_version: 1
+name: static_avoidance
+description: >-
+  Static-obstacle avoidance (paper Section 4.1), zero-order Takagi-Sugeno.
+  steering: S level -> 0; PC level -> Table 3; E level -> Table 3 with the enhanced
+  levels L1E-L3E. traction: S level -> P5; PC level -> Table 4; E level -> Table 4 with
+  reduced forward levels P1E-P5E and stronger braking N1E. The paper says only that the
+  E outputs are "enhanced" (more steering, less traction, more braking); the E levels are
+  written as their own rules (tables below), not computed in code, and their values are
+  our choice. Inputs: breached = d_obs / R_safe_sta (d_obs the clearance between the
+  robot footprint and the obstacle surface, see diagnostic_robot.yaml), theta_obs the
+  obstacle bearing (the paper's theta_sta_obs), d_boundary and delta_theta as in
+  navigation.yaml (same partitions). Signals theta_fault and theta_boundary enter only
+  the sign of the Z-column consequents.
+  Sign tie-break: the paper writes sgn(theta_fault) * L3 and -sgn(theta_boundary) * L3;
+  with sgn(0) = 0 an obstacle dead ahead with the fault dead ahead would get no steering at
+  all. The consequents use side(theta_fault) (= sgn, but +1 at 0) and side(-theta_boundary)
+  (= -sgn(theta_boundary), but +1 at 0): ties turn LEFT, the choice the paper reports for
+  its head-on case (Section 6.3).
+type: takagi_sugeno
+
+operators: {and: product, or: max}
+on_no_rule_fired: {action: default, value: 0.0}
+on_out_of_range: clip
+
+constants:
+  # --- steering levels (deg, commanded front-wheel angle, + = left) -------------------
+  # Avoidance levels are larger than the navigation ones: L3 must swing the robot round a
+  # 0.2 m obstacle dead ahead that is only about R_safe (0.25 m) away.
+  L1: {value: 8.0, unit: deg, note: "obstacle well off-axis (MP/MN, ~60 deg): mild turn away, R = 1.78 m"}
+  L2: {value: 14.0, unit: deg, note: "obstacle slightly off-axis (SP/SN, ~30 deg): firm turn away, R = 1.0 m"}
+  L3: {value: 20.0, unit: deg, note: "obstacle dead ahead: strong turn, R = 0.69 m, 6.6 deg short of the lock"}
+  L1E: {value: 11.0, unit: deg, note: "E level of L1: about 1.35 x L1"}
+  L2E: {value: 19.0, unit: deg, note: "E level of L2: about 1.35 x L2"}
+  L3E: {value: 26.0, unit: deg, note: "E level of L3: full lock (26.57 deg) less 0.57 deg, R = 0.51 m"}
+  # --- traction levels (m/s^2; cruise speed = level * 1 s). P1-P5 and N1 have the same
+  # values as the same names in navigation.yaml, so a level means the same speed in
+  # every controller. --------------------------------------------------------------------
+  P5: {value: 0.085, unit: m/s^2, note: "S level and obstacle behind/beside at F/M: nearly the 0.1 m/s cruise"}
+  P4: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s"}
+  P3: {value: 0.055, unit: m/s^2, note: "cruise 0.055 m/s"}
+  P2: {value: 0.040, unit: m/s^2, note: "cruise 0.04 m/s: obstacle dead ahead, slow while swerving"}
+  P1: {value: 0.025, unit: m/s^2, note: "cruise 0.025 m/s: creep"}
+  N1: {value: -0.050, unit: m/s^2, note: "braking: obstacle ahead and equipment very near with the fault on it"}
+  P5E: {value: 0.0425, unit: m/s^2, note: "E level of P5: half (less forward traction, paper 4.1.2 (2))"}
+  P4E: {value: 0.035, unit: m/s^2, note: "E level of P4: half"}
+  P3E: {value: 0.0275, unit: m/s^2, note: "E level of P3: half"}
+  P2E: {value: 0.020, unit: m/s^2, note: "E level of P2: half; obstacle dead ahead in an emergency: 0.02 m/s while swerving at L3E"}
+  P1E: {value: 0.0125, unit: m/s^2, note: "E level of P1: half"}
+  N1E: {value: -0.100, unit: m/s^2, note: "E level of N1: twice the braking"}
+  # --- breached-level breakpoints (L = d_obs / R_safe, dimensionless; paper Fig. 12
+  # gives no numbers; S only when L > 1, i.e. outside the safety boundary) -------------
+  B_E: {value: 0.30, unit: "1", note: "E fully true below 0.3: the obstacle is inside 30% of the safety radius"}
+  B_PC: {value: 0.60, unit: "1", note: "E ends / PC fully true from 0.6: the outer part of the safety boundary is 'possible collision'"}
+  B_SAFE: {value: 1.00, unit: "1", note: "the safety boundary: S is 0 up to L = 1 (paper: S when L > 1), PC fully true up to it"}
+  B_S: {value: 1.25, unit: "1", note: "S fully true from 1.25: a 25% band outside the boundary blends avoidance out smoothly"}
+  # --- d_boundary and delta_theta breakpoints: identical to navigation.yaml -----------
+  D_VN: {value: 0.02, unit: m, note: "as navigation.yaml"}
+  D_N: {value: 0.08, unit: m, note: "as navigation.yaml"}
+  D_M: {value: 0.20, unit: m, note: "as navigation.yaml"}
+  D_F: {value: 0.40, unit: m, note: "as navigation.yaml"}
+  DT_S: {value: 20.0, unit: deg, note: "as navigation.yaml"}
+  DT_M: {value: 50.0, unit: deg, note: "as navigation.yaml"}
+  DT_L: {value: 90.0, unit: deg, note: "as navigation.yaml"}
+
+inputs:
+  breached:
+    unit: "1"
+    range: {min: 0, max: 1.5}   # clipped above 1.5, where S is fully true anyway
+    terms:
+      E:  {shape: left_shoulder, a: B_E, b: B_PC}                   # 1 below 0.3, 0 from 0.6
+      PC: {shape: trapezoid, a: B_E, b: B_PC, c: B_SAFE, d: B_S}    # 0.3 / 0.6 / 1.0 / 1.25
+      S:  {shape: right_shoulder, a: B_SAFE, b: B_S}                # 0 up to 1.0, 1 from 1.25
+  theta_obs:
+    unit: deg
+    range: {min: -180, max: 180}
+    circular: {period: 360}
+    # The paper's theta_sta_obs: "consistent with the partitioning used for fault point
+    # direction", so the same seven sets as navigation.yaml theta_fault (see the comments
+    # there: trapezoids, no shoulders, HP owns +-180 exactly).
+    terms:
+      HN: {shape: trapezoid, a: -180, b: -179, c: -90, d: -60}   # obstacle right side/behind
+      MN: {shape: triangle, a: -90, b: -60, c: -30}              # peak -60
+      SN: {shape: triangle, a: -60, b: -30, c: 0}                # peak -30
+      Z:  {shape: triangle, a: -30, b: 0, c: 30}                 # obstacle dead ahead
+      SP: {shape: triangle, a: 0, b: 30, c: 60}                  # peak +30
+      MP: {shape: triangle, a: 30, b: 60, c: 90}                 # peak +60
+      HP: {shape: trapezoid, a: 60, b: 90, c: 180, d: 180}       # obstacle left side/behind
+  d_boundary:
+    unit: m
+    range: {min: 0, max: 5}
+    terms:   # as navigation.yaml
+      VN: {shape: left_shoulder, a: D_VN, b: D_N}
+      N:  {shape: triangle, a: D_VN, b: D_N, c: D_M}
+      M:  {shape: triangle, a: D_N, b: D_M, c: D_F}
+      F:  {shape: right_shoulder, a: D_M, b: D_F}
+  delta_theta:
+    unit: deg
+    range: {min: 0, max: 180}
+    terms:   # as navigation.yaml
+      S: {shape: left_shoulder, a: DT_S, b: DT_M}
+      M: {shape: triangle, a: DT_S, b: DT_M, c: DT_L}
+      L: {shape: right_shoulder, a: DT_M, b: DT_L}
+
+signals:
+  theta_fault: {unit: deg}      # fault azimuth (fault_azimuth.yaml), robot frame
+  theta_boundary: {unit: deg}   # bearing of the nearest equipment, robot frame
+
+outputs:
+  steering:
+    unit: deg
+    range: {min: -26.57, max: 26.57}   # the steering lock
+  traction:
+    unit: m/s^2
+    range: {min: -0.1, max: 0.1}       # N1E .. P5 with headroom
+
+rules:
+  # S level (obstacle outside the safety boundary): no steering, traction P5 (paper 4.1.2).
+  - if: {breached: S}
+    then: {steering: 0, traction: P5}
+
+tables:
+  # ---- steering ---------------------------------------------------------------------
+  - name: Table 3 (PC level)
+    output: steering
+    given: {breached: PC}
+    columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
+    rows:
+      - when: {d_boundary: [F, M]}
+        cells: {Z: "side(theta_fault) * L3", SP: -L2, SN: +L2, MP: -L1, MN: +L1, HP: 0, HN: 0}
+      - when: {d_boundary: [N, VN]}
+        cells: {Z: "side(-theta_boundary) * L3", SP: -L2, SN: +L2, MP: -L1, MN: +L1, HP: 0, HN: 0}
+
+  - name: Table 3 (E level, enhanced)
+    output: steering
+    given: {breached: E}
+    columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
+    rows:
+      - when: {d_boundary: [F, M]}
+        cells: {Z: "side(theta_fault) * L3E", SP: -L2E, SN: +L2E, MP: -L1E, MN: +L1E, HP: 0, HN: 0}
+      - when: {d_boundary: [N, VN]}
+        cells: {Z: "side(-theta_boundary) * L3E", SP: -L2E, SN: +L2E, MP: -L1E, MN: +L1E, HP: 0, HN: 0}
+
+  # ---- traction ---------------------------------------------------------------------
+  # The paper's row "VN, S/M" is written as two rows (one per label, same cells) so that
+  # the rows' strengths add up exactly to the VN membership (see navigation.yaml).
+  - name: Table 4 (PC level)
+    output: traction
+    given: {breached: PC}
+    columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
+    rows:
+      - when: {d_boundary: [F, M], delta_theta: any}
+        cells: {Z: P2, SP: P3, SN: P3, MP: P4, MN: P4, HP: P5, HN: P5}
+      - when: {d_boundary: N, delta_theta: any}
+        cells: {Z: P1, SP: P2, SN: P2, MP: P3, MN: P3, HP: P4, HN: P4}
+      - when: {d_boundary: VN, delta_theta: S}
+        cells: {Z: N1, SP: N1, SN: N1, MP: N1, MN: N1, HP: N1, HN: N1}
+      - when: {d_boundary: VN, delta_theta: M}
+        cells: {Z: N1, SP: N1, SN: N1, MP: N1, MN: N1, HP: N1, HN: N1}
+      - when: {d_boundary: VN, delta_theta: L}
+        cells: {Z: P1, SP: P2, SN: P2, MP: P3, MN: P3, HP: P4, HN: P4}
+
+  - name: Table 4 (E level, less forward traction, more braking)
+    output: traction
+    given: {breached: E}
+    columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
+    rows:
+      - when: {d_boundary: [F, M], delta_theta: any}
+        cells: {Z: P2E, SP: P3E, SN: P3E, MP: P4E, MN: P4E, HP: P5E, HN: P5E}
+      - when: {d_boundary: N, delta_theta: any}
+        cells: {Z: P1E, SP: P2E, SN: P2E, MP: P3E, MN: P3E, HP: P4E, HN: P4E}
+      - when: {d_boundary: VN, delta_theta: S}
+        cells: {Z: N1E, SP: N1E, SN: N1E, MP: N1E, MN: N1E, HP: N1E, HN: N1E}
+      - when: {d_boundary: VN, delta_theta: M}
+        cells: {Z: N1E, SP: N1E, SN: N1E, MP: N1E, MN: N1E, HP: N1E, HN: N1E}
+      - when: {d_boundary: VN, delta_theta: L}
+        cells: {Z: P1E, SP: P2E, SN: P2E, MP: P3E, MN: P3E, HP: P4E, HN: P4E}
