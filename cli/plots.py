@@ -36,7 +36,7 @@ def membership_figure(fis: FuzzySystem) -> plt.Figure:
         x = np.linspace(lo, hi, _SAMPLES)
         for label, mu in fis.memberships(name, x).items():
             (line,) = ax.plot(x, mu, linewidth=1.6)
-            peak = x[int(np.argmax(mu))]
+            peak = float(x[mu >= mu.max() - 1e-9].mean())  # middle of the plateau
             ax.annotate(label, (peak, min(float(mu.max()), 1.0)), textcoords="offset points", xytext=(0, 3),
                         ha="center", fontsize=8, color=line.get_color())
         kind = "output" if name in fis.output_names else "input"

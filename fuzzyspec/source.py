@@ -8,6 +8,7 @@ data and a map from each path to its line and column, so any later check can say
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Hashable
@@ -20,6 +21,25 @@ from .errors import Location, Problem, SpecError
 PathKey = tuple[Hashable, ...]
 
 _MERGE_TAG = "tag:yaml.org,2002:merge"
+
+
+class _Loader(yaml.SafeLoader):
+    """SafeLoader with YAML 1.2 booleans: only true/false are booleans.
+
+    Under YAML 1.1 rules ``on``, ``off``, ``yes``, ``no`` are booleans, so a term named
+    ``on`` or a label ``no`` would silently become True/False.
+    """
+
+
+_Loader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:bool",
+    re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+    list("tTfF"),
+)
 
 
 @dataclass
@@ -72,7 +92,7 @@ def read_document(path: str | Path, *, display_name: str | None = None) -> Docum
 def parse_document(text: str, file: str = "<string>") -> Document:
     """Parse YAML text into a :class:`Document`."""
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=_Loader)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = Location(file, mark.line + 1, mark.column + 1) if mark else Location(file)
