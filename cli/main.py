@@ -129,8 +129,8 @@ def validate_one(path: Path) -> str:
     if isinstance(doc.data, dict) and "world" in doc.data:
         from fuzzy_diag.scenarios import world
 
-        scenario = world.load_scenario(path)
-        return f"scenario '{scenario.name}'"
+        scenario = world.load_world(path)
+        return f"scenario '{scenario.name}', {len(scenario.obstacles)} obstacles"
     fis = fuzzyspec.compile_document(doc)
     return f"{fis.type} '{fis.name}', {len(fis.input_names)} inputs, {len(fis.output_names)} outputs, {len(fis.rules)} rules"
 
@@ -230,6 +230,84 @@ def plot_surfaces(
             written += 1
     if not written:
         fail("no surfaces to draw")
+
+
+# -- simulate --------------------------------------------------------------------------
+def fresh_folder(base: Path) -> Path:
+    """``base``, or ``base-2``, ``base-3``, ... : the first that does not exist yet."""
+    candidate, n = base, 1
+    while candidate.exists():
+        n += 1
+        candidate = base.with_name(f"{base.name}-{n}")
+    return candidate
+
+
+def _cm(value: float | None) -> str:
+    return "—" if value is None else f"{value * 100:.1f} cm"
+
+
+def summary_lines(metrics: dict[str, Any]) -> list[str]:
+    """The short table printed after a run, with the paper's figures where the file has them."""
+    reference = metrics.get("reference") or {}
+    per_obstacle = (metrics.get("min_obstacle_clearance_m") or {}).get("per_obstacle") or {}
+    rows = [
+        ("outcome", str(metrics["outcome"]), ""),
+        ("time", f"{metrics['duration_s']:.2f} s ({metrics['steps']} steps)", ""),
+        ("front centre to fault", _cm(metrics["final_fault_distance_m"]), _ref(reference.get("final_fault_distance_m"))),
+        ("min clearance, equipment", _cm(metrics["min_equipment_clearance_m"]), _ref(reference.get("min_equipment_clearance_m"))),
+    ]
+    obstacle_reference = reference.get("min_obstacle_clearance_m")
+    for name, value in per_obstacle.items():
+        paper = obstacle_reference.get(name) if isinstance(obstacle_reference, dict) else obstacle_reference
+        rows.append((f"min clearance, {name}", _cm(value), _ref(paper)))
+    rows.append(("mode switches", str(metrics["mode_switches"]), ""))
+    width = max(len(r[0]) for r in rows)
+    lines = [f"{'':{width}}  {'ours':<22}" + ("paper" if reference else "")]
+    lines += [f"{label:{width}}  {ours:<22}{paper}" for label, ours, paper in rows]
+    return lines
+
+
+def _ref(metres: float | None) -> str:
+    return "" if metres is None else _cm(metres)
+
+
+@app.command()
+@friendly
+def simulate(
+    scenario: str = typer.Argument(..., help="Scenario file, or builtin:NAME (e.g. builtin:static_obstacle)."),
+    out: Optional[Path] = typer.Option(None, "--out", "-o", help="Output folder (default: a fresh runs/NAME)."),
+    overrides: list[str] = typer.Option([], "--set", "-s", help="Override a field of the scenario, PATH=VALUE (repeat)."),
+    gif: bool = typer.Option(False, "--gif", help="Also write an animation (run.gif)."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+) -> None:
+    """Run a robot through a scenario under the hierarchical fuzzy controller."""
+    from fuzzy_diag.scenarios import catalog, runner, world
+
+    for item in overrides:
+        if "=" not in item:
+            raise typer.BadParameter(f"expected PATH=VALUE, got {item!r}", param_hint="--set")
+    try:
+        path = catalog.resolve(scenario)
+    except LookupError as exc:
+        raise BadInput(str(exc)) from None
+    scene = world.load_world(path, overrides)
+    folder = out or fresh_folder(Path("runs") / scene.name)
+    if quiet:
+        result = runner.run_scenario(scene, folder, gif=gif)
+    else:
+        with typer.progressbar(length=1000, label=f"simulating {scene.name}", file=sys.stderr) as bar:
+            done = [0]
+
+            def progress(t: float, limit: float) -> None:
+                step = int(1000 * min(t / limit, 1.0)) - done[0]
+                if step > 0:
+                    bar.update(step)
+                    done[0] += step
+
+            result = runner.run_scenario(scene, folder, progress=progress, gif=gif)
+    for line in summary_lines(result.metrics):
+        typer.echo(line)
+    typer.echo(f"wrote {folder}/ (metrics.json, trajectory.csv, PNG panels{', run.gif' if gif else ''})")
 
 
 def main() -> None:  # pragma: no cover - console entry point

@@ -30,24 +30,43 @@ class _Input:
     spec: InputSpec
     labels: tuple[str, ...]
     terms: tuple[Term, ...]
+    copies: tuple[tuple[bool, bool], ...] = ()
 
     def memberships(self, x: np.ndarray) -> np.ndarray:
         """Shape ``(n_terms, *x.shape)``; circular inputs see their neighbours' periods."""
         if self.spec.circular is None:
             return np.stack([t.membership(x) for t in self.terms])
         period = self.spec.circular.period
-        return np.stack([_wrapped_membership(t, x, period) for t in self.terms])
+        return np.stack([_wrapped_membership(t, x, period, c) for t, c in zip(self.terms, self.copies)])
 
 
-def _wrapped_membership(term: Term, x: np.ndarray, period: float) -> np.ndarray:
-    """Membership on a circle: the parts of a term beyond one end of the range wrap
-    round to the other end (a set centred on +180 covers -180), open-ended sides do not."""
-    mu = term.membership(x)
+def _wrap_copies(term: Term, spec: InputSpec) -> tuple[bool, bool]:
+    """Which shifted copies of a term a circular input needs: (x + period, x − period).
+
+    The parts of a term beyond one end of the range wrap round to the other end (a set
+    centred on +180 covers −180); open-ended sides (shoulders) do not wrap.
+    """
+    lo, hi = term.support()
     open_left, open_right = term.open_ended
-    if not open_right:
+    return (not open_right and hi > spec.range.max, not open_left and lo < spec.range.min)
+
+
+def _wrapped_membership(term: Term, x: np.ndarray, period: float, copies: tuple[bool, bool]) -> np.ndarray:
+    mu = term.membership(x)
+    if copies[0]:
         mu = np.maximum(mu, term.membership(x + period))
-    if not open_left:
+    if copies[1]:
         mu = np.maximum(mu, term.membership(x - period))
+    return mu
+
+
+def _wrapped_mu(term: Term, x: float, period: float, copies: tuple[bool, bool]) -> float:
+    """Scalar twin of :func:`_wrapped_membership`."""
+    mu = term.mu(x)
+    if copies[0]:
+        mu = max(mu, term.mu(x + period))
+    if copies[1]:
+        mu = max(mu, term.mu(x - period))
     return mu
 
 
@@ -123,7 +142,8 @@ class FuzzySystem:
         self.signal_names = tuple(spec.signals)
         self.output_names = tuple(spec.outputs)
         self._inputs = tuple(
-            _Input(name, s, tuple(s.terms), tuple(s.terms.values())) for name, s in spec.inputs.items()
+            _Input(name, s, tuple(s.terms), tuple(s.terms.values()), tuple(_wrap_copies(t, s) for t in s.terms.values()))
+            for name, s in spec.inputs.items()
         )
         self._label_index = {i.name: {label: k for k, label in enumerate(i.labels)} for i in self._inputs}
         # Per rule: (input position, term positions) for every clause.
@@ -133,9 +153,11 @@ class FuzzySystem:
             for rule in self.rules
         ]
         self._weights = np.array([rule.weight for rule in self.rules])
+        self._weight_list = [rule.weight for rule in self.rules]
         self._rules_of = {o: [k for k, r in enumerate(self.rules) if o in r.consequents] for o in self.output_names}
         self._held: dict[str, float | None] = {o: None for o in self.output_names}
         self._universe = {o: self._grid(o) for o in self.output_names} if self.type == "mamdani" else {}
+        self._mamdani_tables = {o: self._mamdani_table(o) for o in self._universe}
 
     def __repr__(self) -> str:
         return f"FuzzySystem({self.name!r}, {self.type}, {len(self.rules)} rules, from {self.source})"
@@ -143,6 +165,8 @@ class FuzzySystem:
     # -- public API --------------------------------------------------------------
     def evaluate(self, values: Mapping[str, float | np.ndarray]) -> dict[str, float | np.ndarray]:
         """Crisp outputs for crisp inputs (and signals): floats for scalars, arrays for arrays."""
+        if all(isinstance(v, (float, int)) or np.ndim(v) == 0 for v in values.values()):
+            return self._evaluate_point(values)
         x, scalar = self._read(values)
         strengths = self._strengths(x)
         out = {o: self._output(o, strengths, x)[0] for o in self.output_names}
@@ -195,7 +219,7 @@ class FuzzySystem:
         return self.spec.outputs[name]
 
     # -- reading inputs ----------------------------------------------------------
-    def _read(self, values: Mapping[str, float | np.ndarray]) -> tuple[dict[str, np.ndarray], bool]:
+    def _check_names(self, values: Mapping[str, object]) -> tuple[str, ...]:
         expected = self.input_names + self.signal_names
         unknown = [k for k in values if k not in expected]
         if unknown:
@@ -206,6 +230,10 @@ class FuzzySystem:
         missing = [k for k in expected if k not in values]
         if missing:
             raise EvaluationError(f"{self.source}: missing value for {', '.join(repr(m) for m in missing)}")
+        return expected
+
+    def _read(self, values: Mapping[str, float | np.ndarray]) -> tuple[dict[str, np.ndarray], bool]:
+        expected = self._check_names(values)
         try:
             arrays = [np.asarray(values[k], dtype=float) for k in expected]
         except (TypeError, ValueError) as exc:
@@ -237,6 +265,103 @@ class FuzzySystem:
 
     def _was_clipped(self, i: _Input, raw: float) -> bool:
         return i.spec.circular is None and not (i.spec.range.min <= raw <= i.spec.range.max)
+
+    # -- the scalar path: plain floats, no numpy call per term -------------------------
+    def _evaluate_point(self, values: Mapping[str, float]) -> dict[str, float]:
+        expected = self._check_names(values)
+        try:
+            x = {k: float(values[k]) for k in expected}
+        except (TypeError, ValueError) as exc:
+            raise EvaluationError(f"{self.source}: inputs must be numbers ({exc})") from None
+        for name, v in x.items():
+            if v != v:
+                raise EvaluationError(f"{self.source}: {name} is NaN")
+        degrees = [self._point_memberships(i, x) for i in self._inputs]
+        use_min = self.spec.and_operator == "min"
+        use_probor = self.spec.operators.or_ == "probor"
+        strengths = []
+        for clauses, weight in zip(self._clauses, self._weight_list):
+            w = 1.0
+            for position, terms in clauses:
+                mu = degrees[position]
+                degree = mu[terms[0]]
+                for t in terms[1:]:
+                    degree = degree + mu[t] - degree * mu[t] if use_probor else max(degree, mu[t])
+                w = min(w, degree) if use_min else w * degree
+            strengths.append(w * weight)
+        return {o: self._point_output(o, strengths, x) for o in self.output_names}
+
+    def _point_memberships(self, i: _Input, x: dict[str, float]) -> list[float]:
+        lo, hi = i.spec.range.min, i.spec.range.max
+        v = x[i.name]
+        if i.spec.circular is not None:
+            period = i.spec.circular.period
+            v = (v - lo) % period + lo
+            x[i.name] = v
+            return [_wrapped_mu(t, v, period, c) for t, c in zip(i.terms, i.copies)]
+        if v < lo or v > hi:
+            if self.spec.on_out_of_range == "error":
+                raise EvaluationError(f"{self.source}: {i.name} = {v:g} is outside its range [{lo:g}, {hi:g}]")
+            v = min(max(v, lo), hi)
+            x[i.name] = v
+        return [t.mu(v) for t in i.terms]
+
+    def _point_output(self, name: str, strengths: list[float], x: dict[str, float]) -> float:
+        rules = self._rules_of[name]
+        total = sum(strengths[k] for k in rules)
+        if self.type == "takagi_sugeno":
+            value = self._point_takagi_sugeno(name, rules, strengths, x, total) if total > 0 else math.nan
+        else:
+            value = self._point_mamdani(name, rules, strengths) if total > 0 else math.nan
+        if value == value:  # fired (not NaN)
+            self._held[name] = value
+            return value
+        return self._point_no_rule_fired(name, x)
+
+    def _point_takagi_sugeno(self, name: str, rules: list[int], strengths: list[float], x: dict[str, float], total: float) -> float:
+        spec = self.spec.outputs[name]
+        pairs = [(strengths[k], self._point_consequent(k, name, x)) for k in rules]
+        if spec.circular is not None:
+            turn = 2.0 * math.pi / spec.circular.period
+            value = math.atan2(sum(w * math.sin(c * turn) for w, c in pairs), sum(w * math.cos(c * turn) for w, c in pairs)) / turn
+        else:
+            value = sum(w * c for w, c in pairs) / total
+        if spec.range is not None:
+            value = spec.range.clip(value)
+        return value
+
+    def _point_consequent(self, k: int, name: str, x: dict[str, float]) -> float:
+        expression = self.rules[k].consequents[name]
+        constant = expression.constant_value  # type: ignore[union-attr]
+        return constant if constant is not None else float(expression(x))  # type: ignore[operator]
+
+    def _point_mamdani(self, name: str, rules: list[int], strengths: list[float]) -> float:
+        spec = self.spec.outputs[name]
+        y, term_mu, term_of_rule = self._mamdani_tables[name]
+        if self.spec.operators.aggregation == "max":
+            # max over rules of (alpha_r ∧ mu_t) = (max alpha of term t) ∧ mu_t
+            alpha = np.zeros(term_mu.shape[0])
+            for k, t in zip(rules, term_of_rule):
+                alpha[t] = max(alpha[t], strengths[k])
+            sets = np.minimum(alpha[:, None], term_mu) if self.spec.operators.implication == "min" else alpha[:, None] * term_mu
+            aggregated = sets.max(axis=0)
+        else:
+            alpha = np.array([strengths[k] for k in rules])
+            rows = term_mu[term_of_rule]
+            sets = np.minimum(alpha[:, None], rows) if self.spec.operators.implication == "min" else alpha[:, None] * rows
+            aggregated = np.minimum(sets.sum(axis=0), 1.0)
+        method = DEFUZZIFIERS[spec.defuzzifier.method if spec.defuzzifier else "centroid"]
+        return float(method(y, aggregated))
+
+    def _point_no_rule_fired(self, name: str, x: dict[str, float]) -> float:
+        policy = self.spec.no_rule_fired(name)
+        if policy.action == "error":
+            point = ", ".join(f"{k}={v:g}" for k, v in x.items())
+            raise EvaluationError(f"{self.source}: no rule fired for output '{name}' ({point})")
+        held = self._held[name]
+        value = held if (policy.action == "hold" and held is not None) else policy.fallback
+        self._held[name] = value
+        return value
 
     # -- inference ---------------------------------------------------------------
     def _strengths(self, x: dict[str, np.ndarray]) -> np.ndarray:
@@ -288,6 +413,14 @@ class FuzzySystem:
         spec = self.spec.outputs[name]
         resolution = (spec.defuzzifier.resolution if spec.defuzzifier else 1001)
         return np.linspace(spec.range.min, spec.range.max, resolution)  # type: ignore[union-attr]
+
+    def _mamdani_table(self, name: str) -> tuple[np.ndarray, np.ndarray, list[int]]:
+        """The universe, each term sampled on it, and each rule's term index."""
+        spec = self.spec.outputs[name]
+        labels = list(spec.terms)  # type: ignore[arg-type]
+        term_mu = np.stack([t.membership(self._universe[name]) for t in spec.terms.values()])  # type: ignore[union-attr]
+        term_of_rule = [labels.index(self.rules[k].consequents[name]) for k in self._rules_of[name]]  # type: ignore[arg-type]
+        return self._universe[name], term_mu, term_of_rule
 
     def _mamdani(self, name: str, rules: list[int], alpha: np.ndarray, detail: bool):
         spec = self.spec.outputs[name]

@@ -52,6 +52,19 @@ def _fall(x: np.ndarray, c: float, d: float) -> np.ndarray:
     return (x <= d).astype(float)
 
 
+def _rise1(x: float, a: float, b: float) -> float:
+    """Scalar twin of :func:`_rise` (same arithmetic, no numpy call overhead)."""
+    if b > a:
+        return min(max((x - a) / (b - a), 0.0), 1.0)
+    return 1.0 if x >= a else 0.0
+
+
+def _fall1(x: float, c: float, d: float) -> float:
+    if d > c:
+        return min(max((d - x) / (d - c), 0.0), 1.0)
+    return 1.0 if x <= d else 0.0
+
+
 def _fmt(value: float) -> str:
     return repr(float(value)).removesuffix(".0") if float(value).is_integer() else repr(float(value))
 
@@ -76,6 +89,10 @@ class Term(BaseModel):
 
     def membership(self, x: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
+
+    def mu(self, x: float) -> float:
+        """Membership of one float: the scalar twin of :meth:`membership`."""
+        return float(self.membership(np.asarray(x)))
 
     def parameters(self) -> dict[str, float]:
         return {name: getattr(self, name) for name in self.parameter_names}
@@ -123,6 +140,9 @@ class Triangle(Term):
     def membership(self, x: np.ndarray) -> np.ndarray:
         return np.minimum(_rise(x, self.a, self.b), _fall(x, self.b, self.c))
 
+    def mu(self, x: float) -> float:
+        return min(_rise1(x, self.a, self.b), _fall1(x, self.b, self.c))
+
     def breakpoints(self) -> list[tuple[float, float]]:
         return [(self.a, 0.0), (self.b, 1.0), (self.c, 0.0)]
 
@@ -148,6 +168,9 @@ class Trapezoid(Term):
 
     def membership(self, x: np.ndarray) -> np.ndarray:
         return np.minimum(_rise(x, self.a, self.b), _fall(x, self.c, self.d))
+
+    def mu(self, x: float) -> float:
+        return min(_rise1(x, self.a, self.b), _fall1(x, self.c, self.d))
 
     def breakpoints(self) -> list[tuple[float, float]]:
         return [(self.a, 0.0), (self.b, 1.0), (self.c, 1.0), (self.d, 0.0)]
@@ -176,6 +199,9 @@ class LeftShoulder(Term):
     def membership(self, x: np.ndarray) -> np.ndarray:
         return _fall(x, self.a, self.b)
 
+    def mu(self, x: float) -> float:
+        return _fall1(x, self.a, self.b)
+
     def breakpoints(self) -> list[tuple[float, float]]:
         return [(self.a, 1.0), (self.b, 0.0)]
 
@@ -203,6 +229,9 @@ class RightShoulder(Term):
     def membership(self, x: np.ndarray) -> np.ndarray:
         return _rise(x, self.a, self.b)
 
+    def mu(self, x: float) -> float:
+        return _rise1(x, self.a, self.b)
+
     def breakpoints(self) -> list[tuple[float, float]]:
         return [(self.a, 0.0), (self.b, 1.0)]
 
@@ -228,6 +257,9 @@ class Gaussian(Term):
     def membership(self, x: np.ndarray) -> np.ndarray:
         return np.exp(-0.5 * ((x - self.mean) / self.sigma) ** 2)
 
+    def mu(self, x: float) -> float:
+        return math.exp(-0.5 * ((x - self.mean) / self.sigma) ** 2)
+
     def peak(self) -> float:
         return self.mean
 
@@ -241,6 +273,9 @@ class Singleton(Term):
 
     def membership(self, x: np.ndarray) -> np.ndarray:
         return (x == self.at).astype(float)
+
+    def mu(self, x: float) -> float:
+        return 1.0 if x == self.at else 0.0
 
     def support(self) -> tuple[float, float]:
         return (self.at, self.at)
@@ -266,6 +301,9 @@ class Constant(Term):
     def membership(self, x: np.ndarray) -> np.ndarray:
         return np.full(np.shape(x), self.level, dtype=float)
 
+    def mu(self, x: float) -> float:
+        return self.level
+
     def peak(self) -> float:
         return 0.0
 
@@ -290,6 +328,9 @@ class Power(Term):
 
     def membership(self, x: np.ndarray) -> np.ndarray:
         return np.clip((x - self.zero) / (self.one - self.zero), 0.0, 1.0) ** self.exponent
+
+    def mu(self, x: float) -> float:
+        return min(max((x - self.zero) / (self.one - self.zero), 0.0), 1.0) ** self.exponent
 
     def breakpoints(self) -> list[tuple[float, float]] | None:
         if self.exponent == 1.0:
