@@ -13,10 +13,13 @@ world:
   protection_margin_m: 0.3
 
 fault:
-  # GAP: the paper gives nav-d's fault only in its figure. Slightly right of straight
-  # ahead, so the rightward avoidance "considering the fault point direction" that the
-  # paper reports is the one the rules should choose.
-  position: {x: 1.7, y: 3.0}
+  # GAP: the paper gives nav-d's fault only in its figure (Fig. 26d). It lies to the
+  # right (13 deg right of straight ahead from the start), so the rightward avoidance
+  # "considering the fault point direction" that the paper reports is the one the rules
+  # choose. Known limitation (tests/test_runner.py, xfail): with the fault within about
+  # 0.3 m of straight behind the obstacle, the Table 3 cell Z = sgn(theta_fault) * L3
+  # flips sign every step as theta_fault crosses 0 and the robot creeps into the obstacle.
+  position: {x: 2.2, y: 3.0}
   strength: 1.0
 
 sensing:

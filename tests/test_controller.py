@@ -1,0 +1,121 @@
+"""Switching logic of the hierarchical controller (paper Secs. 2, 5) on hand-made scenes."""
+
+import math
+from pathlib import Path
+
+import pytest
+
+from fuzzy_diag.scenarios import sensing
+from fuzzy_diag.scenarios.controller import AVOID_DYNAMIC, AVOID_STATIC, NAVIGATION, HierarchicalController
+from fuzzy_diag.scenarios.geometry import Rectangle
+from fuzzy_diag.scenarios.hierarchy import load_hierarchy
+from fuzzy_diag.scenarios.world import Motion, Obstacle, cell_walls
+
+HIERARCHY = Path(__file__).resolve().parents[1] / "rulebases" / "diagnostic_robot.yaml"
+WALLS = cell_walls(5.0, 5.0)
+EQUIPMENT = (WALLS["left"], WALLS["top"], WALLS["right"])
+UP = math.pi / 2
+ROBOT_AT = (2.5, 1.5)
+FAULT_AHEAD = (2.5, 5.0)
+
+
+@pytest.fixture(scope="module")
+def controller():
+    if not HIERARCHY.exists():
+        pytest.skip("rulebases/diagnostic_robot.yaml not written yet")
+    return HierarchicalController(load_hierarchy(HIERARCHY))
+
+
+def scene(obstacles=(), *, speed=0.1, fault=FAULT_AHEAD, at=ROBOT_AT, heading=UP):
+    """A perception: robot at ``at`` facing ``heading``; obstacles as (name, centre, velocity, radius)."""
+    body = Rectangle(at[0], at[1], heading, 0.429, 0.19)
+    views = []
+    for name, centre, velocity, radius in obstacles:
+        # the obstacle passes ``centre`` at t = 1 s moving at ``velocity``
+        before = (centre[0] - velocity[0], centre[1] - velocity[1])
+        after = (centre[0] + velocity[0], centre[1] + velocity[1])
+        views.append(sensing.observe_obstacle(Obstacle(name, radius, Motion((0.0, 2.0), (before, after))), 1.0, body))
+    raw = sensing.sound_intensities(at, heading, fault, 1.0)
+    return sensing.Perception(
+        t=1.0, heading=heading, speed=speed, velocity=(speed * math.cos(heading), speed * math.sin(heading)),
+        intensities=sensing.normalised(raw),
+        equipment=sensing.nearest_equipment(at, heading, EQUIPMENT, 0.3),
+        obstacles=tuple(views),
+    )
+
+
+def at_bearing(bearing_deg, centre_distance, heading=UP, at=ROBOT_AT):
+    a = heading + math.radians(bearing_deg)
+    return at[0] + centre_distance * math.cos(a), at[1] + centre_distance * math.sin(a)
+
+
+def test_no_obstacle_means_navigation(controller):
+    command, decision = controller.decide(scene())
+    assert decision.mode == NAVIGATION and decision.priority is None and decision.necessity == 0.0
+    assert abs(decision.theta_fault) < 1.0  # the fault is straight ahead
+    assert command.acceleration > 0
+
+
+@pytest.mark.parametrize("bearing", [120, 150, 180, -150, -120])
+@pytest.mark.parametrize("distance", [0.35, 0.5, 0.8, 1.5])
+@pytest.mark.parametrize("velocity", [(0.0, 0.0), (0.0, -0.2), (0.1, -0.3)], ids=["still", "receding", "receding-aslant"])
+def test_an_obstacle_behind_and_receding_never_triggers_avoidance(controller, bearing, distance, velocity):
+    obstacle = ("o", at_bearing(bearing, distance), velocity, 0.1)
+    _, decision = controller.decide(scene([obstacle]))
+    assert decision.mode == NAVIGATION, decision
+    assert decision.necessity < 0.5
+
+
+@pytest.mark.parametrize("bearing", [-5, 0, 5])
+@pytest.mark.parametrize("clearance", [0.02, 0.05, 0.1])
+def test_a_still_obstacle_dead_ahead_and_close_always_triggers_static_avoidance(controller, bearing, clearance):
+    radius = 0.2
+    centre_distance = 0.2145 + clearance + radius  # front of the footprint to the obstacle's surface
+    _, decision = controller.decide(scene([("pillar", at_bearing(bearing, centre_distance), (0.0, 0.0), radius)]))
+    assert decision.mode == AVOID_STATIC, decision
+    assert decision.priority == "pillar"
+
+
+@pytest.mark.parametrize("clearance", [0.05, 0.2, 0.4])
+def test_an_obstacle_coming_head_on_triggers_dynamic_avoidance(controller, clearance):
+    radius = 0.15
+    centre = at_bearing(0, 0.2145 + clearance + radius)
+    _, decision = controller.decide(scene([("walker", centre, (0.0, -0.1), radius)]))
+    assert decision.mode == AVOID_DYNAMIC, decision
+
+
+def test_a_stopped_obstacle_is_treated_as_static(controller):
+    centre = at_bearing(0, 0.2145 + 0.05 + 0.15)
+    _, decision = controller.decide(scene([("walker", centre, (0.0, -0.001), 0.15)]))
+    assert decision.mode == AVOID_STATIC
+    assert not decision.assessments[0].moving
+
+
+def test_the_most_urgent_obstacle_gets_priority(controller):
+    near_ahead = ("near", at_bearing(0, 0.2145 + 0.05 + 0.15), (0.0, 0.0), 0.15)
+    far_behind = ("behind", at_bearing(180, 1.0), (0.0, -0.1), 0.15)
+    _, decision = controller.decide(scene([far_behind, near_ahead]))
+    assert decision.priority == "near"
+    assert decision.urgencies["near"] > decision.urgencies["behind"]
+
+
+def test_an_obstacle_off_the_fault_direction_blocks_less(controller):
+    """The same obstacle, once on the way to the fault and once 90° from it (paper static-3)."""
+    centre = at_bearing(60, 0.2145 + 0.15 + 0.15)
+    obstacle = [("o", centre, (0.0, 0.0), 0.15)]
+    fault_behind_it = at_bearing(60, 3.0)
+    blocking = controller.decide(scene(obstacle, fault=(0.0, fault_behind_it[1])))[1]
+    clear = controller.decide(scene(obstacle, fault=(5.0, 3.0)))[1]
+    assert abs(blocking.assessments[0].block) < abs(clear.assessments[0].block)
+    assert blocking.necessity > clear.necessity
+
+
+def test_inputs_follow_the_contract(controller):
+    centre = at_bearing(30, 0.8)
+    _, decision = controller.decide(scene([("o", centre, (-0.1, 0.0), 0.1)]))
+    a = decision.assessments[0]
+    assert a.theta_obs == pytest.approx(30)
+    assert a.theta_obs_v == pytest.approx(90)  # moving −x while the robot faces +y: toward its left
+    assert a.block == pytest.approx(decision.theta_fault - 30, abs=1e-9)
+    assert a.moving and a.safety_radius > controller.r_safe_static
+    assert a.breached == pytest.approx(a.distance / a.safety_radius)
