@@ -57,21 +57,25 @@ inputs:
     # Seven sets over the front 180 deg, 30 deg apart, a Ruspini partition (neighbours
     # sum to 1; each set's peak has membership 0 in every other set). HP covers L..B
     # (90..180) and HN covers R..BSR (-90..-180) as in the paper.
-    # Shoulders are NOT used here: on a circular input the shifted copy mu(x + 360) of a
-    # right shoulder is 1 everywhere. HP/HN are trapezoids ending at the back instead.
-    # Tie at the back: HP is fully true up to and including +-180 (the wrapped value -180
-    # evaluates HP at +180), while HN starts 1 deg after it (0 at -180, 1 from -179). A
-    # fault exactly behind therefore turns the robot LEFT at full HP steering instead of
-    # HP and HN cancelling to 0 (the robot would drive away from the fault for ever); the
-    # same left-hand tie-break the paper uses for a head-on obstacle (Section 6.3).
+    # HP/HN are trapezoids, not shoulders, so that what happens at the +-180 seam is
+    # written here explicitly rather than left to how the engine wraps open-ended sides.
+    # Tie at the back: with HP and HN both full at +-180 a T-S mean would cancel +L6 and
+    # -L6 to no steering for a fault exactly behind, and the robot would drive away from
+    # it for ever. Instead HP is fully true on 90..180 inclusive and reaches 1 deg past
+    # +180 (to 181, i.e. -179 once wrapped), while HN starts at -180 and is full from
+    # -179: the two cross in a 1-degree band (-180, -179). A fault exactly behind turns
+    # the robot LEFT at full HP steering (the left-hand tie-break the paper uses for a
+    # head-on obstacle, Section 6.3). Steering is zero only at -179.5, an unstable point:
+    # any deviation grows into a full turn toward the fault. The partition still sums to
+    # 1 everywhere.
     terms:
-      HN: {shape: trapezoid, a: -180, b: -179, c: -90, d: -60}   # full R..BSR; 0 exactly at -180 (tie-break above)
+      HN: {shape: trapezoid, a: -180, b: -179, c: -90, d: -60}   # full R..BSR from -179; 0 exactly at -180 (tie-break above)
       MN: {shape: triangle, a: -90, b: -60, c: -30}              # peak -60 deg
       SN: {shape: triangle, a: -60, b: -30, c: 0}                # peak -30 deg
       Z:  {shape: triangle, a: -30, b: 0, c: 30}                 # peak 0: fault dead ahead; +-30 deg where SP/SN take over
       SP: {shape: triangle, a: 0, b: 30, c: 60}                  # peak +30 deg
       MP: {shape: triangle, a: 30, b: 60, c: 90}                 # peak +60 deg
-      HP: {shape: trapezoid, a: 60, b: 90, c: 180, d: 180}       # full L..B (90..180), including the back itself
+      HP: {shape: trapezoid, a: 60, b: 90, c: 180, d: 181}       # full L..B (90..180), the back itself included; 0 from 181 = -179
   delta_theta:
     unit: deg
     range: {min: 0, max: 180}

@@ -77,7 +77,7 @@ inputs:
     circular: {period: 360}
     # The paper's theta_sta_obs: "consistent with the partitioning used for fault point
     # direction", so the same seven sets as navigation.yaml theta_fault (see the comments
-    # there: trapezoids, no shoulders, HP owns +-180 exactly).
+    # there: trapezoids, HP owns +-180 exactly, 1-degree crossover with HN on -180..-179).
     terms:
       HN: {shape: trapezoid, a: -180, b: -179, c: -90, d: -60}   # obstacle right side/behind
       MN: {shape: triangle, a: -90, b: -60, c: -30}              # peak -60
@@ -85,7 +85,7 @@ inputs:
       Z:  {shape: triangle, a: -30, b: 0, c: 30}                 # obstacle dead ahead
       SP: {shape: triangle, a: 0, b: 30, c: 60}                  # peak +30
       MP: {shape: triangle, a: 30, b: 60, c: 90}                 # peak +60
-      HP: {shape: trapezoid, a: 60, b: 90, c: 180, d: 180}       # obstacle left side/behind
+      HP: {shape: trapezoid, a: 60, b: 90, c: 180, d: 181}       # obstacle left side/behind
   d_boundary:
     unit: m
     range: {min: 0, max: 5}

@@ -1,0 +1,529 @@
+"""Fidelity of rulebases/*.yaml to the paper's Tables 1-9 and Section 3.2.
+
+The expected cells come from tests/paper_tables.py (transcribed from the paper, not from
+the rule files). Every rule file is evaluated at the crisp centre (the term's peak) of
+every row and column set, and the output is compared with the value of the level the
+paper's cell names, looked up in the loaded file's ``constants``. Mamdani tables are
+compared with the centroid of the expected output set, computed here.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+import fuzzyspec
+import paper_tables as T
+
+RULEBASES = Path(__file__).resolve().parent.parent / "rulebases"
+SIGNALS = [(40.0, 60.0), (40.0, -60.0), (-40.0, 60.0), (-40.0, -60.0)]  # (theta_fault, theta_boundary), none on a tie
+TOL = 1e-9
+
+
+@pytest.fixture(scope="module")
+def systems():
+    return {p.stem: fuzzyspec.load(p) for p in sorted(RULEBASES.glob("*.yaml")) if p.stem != "diagnostic_robot"}
+
+
+def centre(fis, name, label):
+    return float(fis.spec.inputs[name].terms[label].peak())
+
+
+def level(fis, cell: str, theta_fault: float, theta_boundary: float, enhanced: bool = False) -> float:
+    """The numeric value of a paper cell in this file (E level: the level named <name>E)."""
+    c = fis.constants
+    suffix = "E" if enhanced else ""
+    if cell == "0":
+        return 0.0
+    m = re.fullmatch(r"sgn\(fault\)\*(L\d)", cell)
+    if m:
+        return math.copysign(1.0, theta_fault) * c[m.group(1) + suffix]
+    m = re.fullmatch(r"-sgn\(boundary\)\*(L\d)", cell)
+    if m:
+        return -math.copysign(1.0, theta_boundary) * c[m.group(1) + suffix]
+    m = re.fullmatch(r"([+-]?)([LPN]\d)", cell)
+    assert m, f"unreadable cell {cell!r}"
+    return (-1.0 if m.group(1) == "-" else 1.0) * c[m.group(2) + suffix]
+
+
+def check(fis, output, points, expected, where):
+    """Evaluate all points at once; fail listing every cell that differs."""
+    names = points[0].keys()
+    batch = {k: np.array([p[k] for p in points], dtype=float) for k in names}
+    got = np.asarray(fis.evaluate(batch)[output])
+    want = np.array(expected)
+    bad = np.nonzero(~np.isclose(got, want, atol=1e-6, rtol=0))[0]
+    assert bad.size == 0, f"{fis.name}.{output}: {bad.size} of {len(points)} cells differ:\n" + "\n".join(
+        f"  {where[i]}: got {got[i]:.6g}, expected {want[i]:.6g}" for i in bad[:25]
+    )
+
+
+# ---------------------------------------------------------------------------------------
+# Partitions: at a term's peak only that term is active, so the tests below read one cell
+# ---------------------------------------------------------------------------------------
+def test_every_term_peak_is_exclusive(systems):
+    for fis in systems.values():
+        for name, spec in fis.spec.inputs.items():
+            labels = list(spec.terms)
+            if len(labels) < 2:
+                continue
+            for label in labels:
+                x = np.array([centre(fis, name, label)])
+                mu = {k: float(v[0]) for k, v in fis.memberships(name, x).items()}
+                assert mu[label] == pytest.approx(1.0), (fis.name, name, label, mu)
+                others = {k: v for k, v in mu.items() if k != label and v > 0}
+                assert not others, f"{fis.name}.{name}: at the peak of {label} ({x[0]:g}) also {others}"
+
+
+def test_partitions_sum_to_one(systems):
+    """Ruspini partitions (neighbours add up to 1), except the documented 1-degree tie band
+    (-180, -179) of HN on the seven-set angle inputs, where only HN is (partly) true."""
+    for fis in systems.values():
+        for name, spec in fis.spec.inputs.items():
+            if len(spec.terms) < 2:
+                continue
+            lo, hi = spec.range.min, spec.range.max
+            x = np.linspace(lo, hi, 7201)
+            total = sum(fis.memberships(name, x).values())
+            keep = np.ones_like(x, dtype=bool)
+            if "HN" in spec.terms:
+                keep &= ~((x > -180) & (x < -179))
+                band = (x > -180) & (x < -179)
+                assert np.all(total[band] > 0), f"{fis.name}.{name}: nothing true in the tie band"
+            assert np.allclose(total[keep], 1.0), f"{fis.name}.{name}: memberships do not sum to 1"
+
+
+def test_labels_sit_where_the_paper_puts_them(systems):
+    nav, stat, dyn = systems["navigation"], systems["static_avoidance"], systems["dynamic_avoidance"]
+    for fis, name in ((nav, "theta_fault"), (stat, "theta_obs")):
+        peaks = {label: centre(fis, name, label) for label in T.THETA7}
+        assert peaks["Z"] == 0
+        for label, side in T.THETA7_SIDE.items():
+            assert np.sign(peaks[label]) == side, (name, label, peaks[label])
+        assert 0 < peaks["SP"] < peaks["MP"] < peaks["HP"] and 0 > peaks["SN"] > peaks["MN"] > peaks["HN"]
+        mu = fis.memberships(name, np.array([90.0, 180.0, -90.0, -157.5]))
+        assert mu["HP"][0] == 1 and mu["HP"][1] == 1, "HP must cover L..B (90..180)"
+        assert mu["HN"][2] == 1 and mu["HN"][3] == 1, "HN must cover R..BSR (-90..-157.5)"
+    for name in ("theta_obs", "theta_obs_v"):
+        for label, angle in T.SECTOR_ANGLE.items():
+            mu = dyn.memberships(name, np.array([angle]))
+            assert mu[label][0] == 1, (name, label)
+        # the back sector, written around +180, covers -180 too (its shifted copy)
+        assert dyn.memberships(name, np.array([-180.0]))["B"][0] == 1
+    for fis in (nav, stat, dyn):
+        p = [centre(fis, "d_boundary", label) for label in ("VN", "N", "M", "F")]
+        assert p == sorted(p) and len(set(p)) == 4
+    for fis in (nav, stat):
+        p = [centre(fis, "delta_theta", label) for label in ("S", "M", "L")]
+        assert p == sorted(p) and len(set(p)) == 3
+        assert fis.memberships("delta_theta", np.array([90.0, 180.0]))["L"].tolist() == [1.0, 1.0], \
+            "delta_theta > 90 means the fault is not on the nearest equipment: L"
+    for key in ("static_avoidance", "dynamic_avoidance", "necessity", "urgency"):
+        fis = systems[key]
+        mu = fis.memberships("breached", np.array([0.95, 1.0, 1.5]))
+        assert mu["S"][0] == 0 and mu["S"][1] == 0, "S only when L > 1 (paper Section 4.1.1)"
+        assert mu["S"][2] == 1
+        assert centre(fis, "breached", "E") < centre(fis, "breached", "PC") < 1.0
+    for key in ("necessity", "urgency"):
+        fis = systems[key]
+        mu = fis.memberships("trend", np.array([180.0, -180.0, 0.0]))
+        assert mu["Approach"].tolist() == [1.0, 1.0, 0.0] and mu["Recede"].tolist() == [0.0, 0.0, 1.0]
+    nec = systems["necessity"]
+    mu = nec.memberships("block", np.array([0.0, 45.0, -45.0, 180.0]))
+    assert mu["Block"][0] == 1 and mu["NoBlock"][3] == 1
+    assert mu["Block"][1] == pytest.approx(0.5) and mu["NoBlock"][1] == pytest.approx(0.5), "cross at 45 deg"
+    assert mu["Block"][2] == pytest.approx(0.5) and mu["NoBlock"][2] == pytest.approx(0.5), "cross at -45 deg"
+
+
+def test_shared_inputs_use_the_same_sets(systems):
+    """The paper reuses membership functions: breached (static = dynamic = switching),
+    theta_sta_obs = theta_fault partition, theta_obs_v = theta_dyn_obs sectors, trend."""
+
+    def sets(key, name):
+        return {k: t.text() for k, t in systems[key].spec.inputs[name].terms.items()}
+
+    assert sets("navigation", "theta_fault") == sets("static_avoidance", "theta_obs")
+    assert sets("dynamic_avoidance", "theta_obs") == sets("dynamic_avoidance", "theta_obs_v")
+    for key in ("dynamic_avoidance", "necessity", "urgency"):
+        assert sets(key, "breached") == sets("static_avoidance", "breached"), key
+    for key in ("static_avoidance", "dynamic_avoidance"):
+        assert sets(key, "d_boundary") == sets("navigation", "d_boundary"), key
+    assert sets("static_avoidance", "delta_theta") == sets("navigation", "delta_theta")
+    assert sets("necessity", "trend") == sets("urgency", "trend")
+
+
+# ---------------------------------------------------------------------------------------
+# Output levels
+# ---------------------------------------------------------------------------------------
+LOCK_DEG = math.degrees(math.atan(0.25 / 0.5))
+
+
+def test_levels_are_ordered_and_physical(systems):
+    nav = systems["navigation"].constants
+    steer = [nav[f"L{k}"] for k in range(1, 7)]
+    assert 0 < steer[0] and all(a < b for a, b in zip(steer, steer[1:])) and steer[-1] <= LOCK_DEG
+    forward = [nav[f"P{k}"] for k in range(1, 7)]
+    assert 0 < forward[0] and all(a < b for a, b in zip(forward, forward[1:]))
+    assert forward[-1] == pytest.approx(0.10, rel=0.05), "P6 cruises at the desired 0.1 m/s (contract)"
+    brake = [nav[f"N{k}"] for k in range(1, 5)]
+    assert brake[0] < 0 and all(a > b for a, b in zip(brake, brake[1:])), "N1..N4: braking, growing"
+    for key in ("static_avoidance", "dynamic_avoidance"):
+        c = systems[key].constants
+        for k in (1, 2, 3):
+            assert 0 < c[f"L{k}"] < c[f"L{k}E"] <= LOCK_DEG, (key, k)   # E: more steering
+        assert c["L1"] < c["L2"] < c["L3"]
+        top = 5 if key == "static_avoidance" else 3
+        for k in range(1, top + 1):
+            assert 0 < c[f"P{k}E"] < c[f"P{k}"], (key, k)               # E: less forward traction
+        assert c["N1E"] < c["N1"] < 0                                    # E: more braking
+        assert all(c[f"P{k}"] < c[f"P{k + 1}"] for k in range(1, top))
+        for k in range(1, 6):  # a traction level means the same speed in every controller
+            if f"P{k}" in c:
+                assert c[f"P{k}"] == nav[f"P{k}"], (key, k)
+        assert c["N1"] == nav["N1"]
+
+
+def test_every_constant_has_a_unit_and_a_note():
+    for path in sorted(RULEBASES.glob("*.yaml")):
+        data = yaml.safe_load(path.read_text())
+        for name, c in (data.get("constants") or {}).items():
+            assert "unit" in c and c.get("note"), f"{path.name}: constant {name} lacks unit or note"
+
+
+# ---------------------------------------------------------------------------------------
+# Tables 1 and 2: navigation
+# ---------------------------------------------------------------------------------------
+def test_table1_navigation_steering(systems):
+    fis = systems["navigation"]
+    points, expected, where = [], [], []
+    for dt, row in T.TABLE1.items():
+        for col, cell in row.items():
+            for d in T.D_BOUNDARY:  # Table 1 does not depend on d_boundary
+                points.append({"theta_fault": centre(fis, "theta_fault", col),
+                               "delta_theta": centre(fis, "delta_theta", dt),
+                               "d_boundary": centre(fis, "d_boundary", d)})
+                expected.append(level(fis, cell, 1.0, 1.0))
+                where.append(f"delta_theta={dt}, theta_fault={col}, d_boundary={d}")
+    check(fis, "steering", points, expected, where)
+
+
+def test_table2_navigation_traction(systems):
+    fis = systems["navigation"]
+    points, expected, where = [], [], []
+    covered = set()
+    for ds, dts, row in T.TABLE2:
+        for d, dt in itertools.product(ds, dts):
+            covered.add((d, dt))
+            for col, cell in row.items():
+                points.append({"theta_fault": centre(fis, "theta_fault", col),
+                               "delta_theta": centre(fis, "delta_theta", dt),
+                               "d_boundary": centre(fis, "d_boundary", d)})
+                expected.append(level(fis, cell, 1.0, 1.0))
+                where.append(f"d_boundary={d}, delta_theta={dt}, theta_fault={col}")
+    assert covered == set(itertools.product(T.D_BOUNDARY, T.DELTA))
+    check(fis, "traction", points, expected, where)
+
+
+def test_navigation_fault_behind_turns_instead_of_cancelling(systems):
+    """HP and HN meet at +-180: the file resolves the tie so the robot turns (left)."""
+    fis = systems["navigation"]
+    for dt in T.DELTA:
+        x = centre(fis, "delta_theta", dt)
+        for behind in (180.0, -180.0):
+            out = fis.evaluate({"theta_fault": behind, "delta_theta": x, "d_boundary": 1.0})
+            assert out["steering"] == pytest.approx(level(fis, T.TABLE1[dt]["HP"], 1, 1))
+        just_right = fis.evaluate({"theta_fault": -179.0, "delta_theta": x, "d_boundary": 1.0})
+        assert just_right["steering"] == pytest.approx(level(fis, T.TABLE1[dt]["HN"], 1, 1))
+
+
+# ---------------------------------------------------------------------------------------
+# Tables 3 and 4: static avoidance (S, PC, E levels)
+# ---------------------------------------------------------------------------------------
+def _static_points(fis, breached_label, cell_of, output):
+    points, expected, where = [], [], []
+    for d, dt, col, (tf, tb) in itertools.product(T.D_BOUNDARY, T.DELTA, T.THETA7, SIGNALS):
+        cell, enhanced = cell_of(d, dt, col)
+        points.append({"breached": centre(fis, "breached", breached_label),
+                       "theta_obs": centre(fis, "theta_obs", col),
+                       "d_boundary": centre(fis, "d_boundary", d),
+                       "delta_theta": centre(fis, "delta_theta", dt),
+                       "theta_fault": tf, "theta_boundary": tb})
+        expected.append(level(fis, cell, tf, tb, enhanced))
+        where.append(f"breached={breached_label}, d_boundary={d}, delta_theta={dt}, theta_obs={col}, "
+                     f"theta_fault={tf:g}, theta_boundary={tb:g}")
+    check(fis, output, points, expected, where)
+
+
+def _table3_cell(d, col):
+    for ds, row in T.TABLE3:
+        if d in ds:
+            return row[col]
+    raise AssertionError(d)
+
+
+def _table4_cell(d, dt, col):
+    for ds, dts, row in T.TABLE4:
+        if d in ds and dt in dts:
+            return row[col]
+    raise AssertionError((d, dt))
+
+
+@pytest.mark.parametrize("breached", ["PC", "E"])
+def test_table3_static_steering(systems, breached):
+    fis = systems["static_avoidance"]
+    _static_points(fis, breached, lambda d, dt, col: (_table3_cell(d, col), breached == "E"), "steering")
+
+
+@pytest.mark.parametrize("breached", ["PC", "E"])
+def test_table4_static_traction(systems, breached):
+    fis = systems["static_avoidance"]
+    _static_points(fis, breached, lambda d, dt, col: (_table4_cell(d, dt, col), breached == "E"), "traction")
+
+
+def test_static_s_level(systems):
+    fis = systems["static_avoidance"]
+    _static_points(fis, "S", lambda d, dt, col: (T.TABLE3_S_LEVEL, False), "steering")
+    _static_points(fis, "S", lambda d, dt, col: (T.TABLE4_S_LEVEL, False), "traction")
+
+
+# ---------------------------------------------------------------------------------------
+# Tables 5, 6, 7: dynamic avoidance
+# ---------------------------------------------------------------------------------------
+def _dynamic_points(fis, breached_label, cell_of, output):
+    points, expected, where = [], [], []
+    for d, obs, vel, (tf, tb) in itertools.product(T.D_BOUNDARY, T.SECTOR_ANGLE, T.SECTORS, SIGNALS):
+        cell, enhanced = cell_of(d, obs, vel)
+        points.append({"breached": centre(fis, "breached", breached_label),
+                       "theta_obs": centre(fis, "theta_obs", obs),
+                       "theta_obs_v": centre(fis, "theta_obs_v", vel),
+                       "d_boundary": centre(fis, "d_boundary", d),
+                       "theta_fault": tf, "theta_boundary": tb})
+        expected.append(level(fis, cell, tf, tb, enhanced))
+        where.append(f"breached={breached_label}, d_boundary={d}, theta_obs={obs}, theta_obs_v={vel}, "
+                     f"theta_fault={tf:g}, theta_boundary={tb:g}")
+    check(fis, output, points, expected, where)
+
+
+def _steering_cell(d, obs, vel):
+    if d in T.TABLE6_D:
+        return next(cell for vels, cell in T.TABLE6.items() if vel in vels)
+    assert d in T.TABLE5_D
+    for rows, cells in T.TABLE5:
+        if obs in rows:
+            return cells[T.SECTORS.index(vel)]
+    raise AssertionError(obs)
+
+
+def test_table5_6_tables_cover_every_sector():
+    assert sorted(o for rows, _ in T.TABLE5 for o in rows) == sorted(T.SECTOR_ANGLE)
+    assert sorted(v for vels in T.TABLE6 for v in vels) == sorted(T.SECTORS)
+    assert all(len(cells) == 8 for _, cells in T.TABLE5)
+
+
+@pytest.mark.parametrize("breached", ["PC", "E"])
+def test_tables5_6_dynamic_steering(systems, breached):
+    fis = systems["dynamic_avoidance"]
+    _dynamic_points(fis, breached, lambda d, obs, vel: (_steering_cell(d, obs, vel), breached == "E"), "steering")
+
+
+def _traction_cell(breached, d, obs, vel):
+    if d in ("N", "VN"):
+        return T.TABLE7_EQUIPMENT[breached], False   # stated outright, no E variant
+    return T.table7_design(obs, vel), breached == "E"
+
+
+@pytest.mark.parametrize("breached", ["PC", "E"])
+def test_table7_dynamic_traction_follows_the_principles(systems, breached):
+    fis = systems["dynamic_avoidance"]
+    _dynamic_points(fis, breached, lambda d, obs, vel: _traction_cell(breached, d, obs, vel), "traction")
+
+
+def test_table7_agrees_with_the_paper_scenarios(systems):
+    fis = systems["dynamic_avoidance"]
+    c = fis.constants
+    for (obs, vel), what in T.TABLE7_ANCHORS.items():
+        out = fis.evaluate({"breached": centre(fis, "breached", "PC"), "theta_obs": T.SECTOR_ANGLE[obs],
+                            "theta_obs_v": T.SECTOR_ANGLE[vel], "d_boundary": 1.0,
+                            "theta_fault": 10.0, "theta_boundary": 90.0})["traction"]
+        if what == "braking":
+            assert out < 0, (obs, vel, out)
+        else:
+            assert out <= c["P1"] + TOL, (obs, vel, out)
+    # the design is mirror-symmetric left/right
+    mirror = {"F": "F", "B": "B", "FL": "FR", "FR": "FL", "L": "R", "R": "L", "BL": "BR", "BR": "BL"}
+    for obs, vel in itertools.product(T.SECTOR_ANGLE, T.SECTORS):
+        assert T.table7_design(obs, vel) == T.table7_design(mirror[obs], mirror[vel])
+
+
+def test_dynamic_s_level(systems):
+    fis = systems["dynamic_avoidance"]
+    _dynamic_points(fis, "S", lambda d, obs, vel: (T.TABLE5_S_LEVEL, False), "steering")
+    _dynamic_points(fis, "S", lambda d, obs, vel: (T.TABLE7_S_LEVEL, False), "traction")
+
+
+def test_sign_ties_turn_left(systems):
+    """sgn(0): an obstacle dead ahead with the fault dead ahead (or the equipment dead
+    ahead) must still be avoided; the paper picks a left turn in its head-on case."""
+    stat, dyn = systems["static_avoidance"], systems["dynamic_avoidance"]
+    base = {"breached": centre(stat, "breached", "PC"), "theta_obs": 0.0, "delta_theta": 90.0,
+            "theta_fault": 0.0, "theta_boundary": 0.0}
+    assert stat.evaluate(dict(base, d_boundary=1.0))["steering"] == pytest.approx(stat.constants["L3"])
+    assert stat.evaluate(dict(base, d_boundary=0.0))["steering"] == pytest.approx(stat.constants["L3"])
+    dbase = {"breached": centre(dyn, "breached", "PC"), "theta_obs": 0.0, "theta_obs_v": 180.0,
+             "theta_fault": 0.0, "theta_boundary": 0.0}
+    assert dyn.evaluate(dict(dbase, d_boundary=1.0))["steering"] == pytest.approx(dyn.constants["L3"])
+    assert dyn.evaluate(dict(dbase, d_boundary=0.0, theta_obs_v=90.0))["steering"] == pytest.approx(dyn.constants["L3"])
+
+
+# ---------------------------------------------------------------------------------------
+# Tables 8 and 9: Mamdani
+# ---------------------------------------------------------------------------------------
+def single_set_centroid(fis, output, label):
+    spec = fis.spec.outputs[output]
+    y = np.linspace(spec.range.min, spec.range.max, 20001)
+    mu = fis.memberships(output, y)[label]
+    return float(np.sum(y * mu) / np.sum(mu))
+
+
+def _labels(fis, name, label):
+    return list(fis.spec.inputs[name].terms) if label == "any" else [label]
+
+
+def test_table8_necessity(systems):
+    fis = systems["necessity"]
+    points, expected, where = [], [], []
+    for breached, trend, block, out in T.TABLE8:
+        for tr, bl in itertools.product(_labels(fis, "trend", trend), _labels(fis, "block", block)):
+            points.append({"breached": centre(fis, "breached", breached), "trend": centre(fis, "trend", tr),
+                           "block": centre(fis, "block", bl)})
+            expected.append(single_set_centroid(fis, "necessity", out))
+            where.append(f"breached={breached}, trend={tr}, block={bl} -> {out}")
+    assert len(points) == 12
+    names = points[0].keys()
+    got = fis.evaluate({k: np.array([p[k] for p in points]) for k in names})["necessity"]
+    bad = [f"{w}: got {g:.4f}, expected {e:.4f}" for w, g, e in zip(where, got, expected) if abs(g - e) > 2e-3]
+    assert not bad, "\n".join(bad)
+
+
+def test_table9_urgency(systems):
+    fis = systems["urgency"]
+    rows = [(b, tr, out) for b, trend, out in T.TABLE9 for tr in _labels(fis, "trend", trend)]
+    assert len(rows) == 6
+    got = fis.evaluate({"breached": np.array([centre(fis, "breached", b) for b, _, _ in rows]),
+                        "trend": np.array([centre(fis, "trend", tr) for _, tr, _ in rows])})["urgency"]
+    for (b, tr, out), g in zip(rows, got):
+        assert g == pytest.approx(single_set_centroid(fis, "urgency", out), abs=2e-3), (b, tr, out)
+
+
+def test_mamdani_output_sets_are_ordered_and_split_by_t_avoid(systems):
+    nec = [single_set_centroid(systems["necessity"], "necessity", k) for k in T.NECESSITY_ORDER]
+    assert all(a < b for a, b in zip(nec, nec[1:]))
+    assert nec[1] < T.T_AVOID < nec[2], "Med must stay below T_avoid and High above it"
+    urg = [single_set_centroid(systems["urgency"], "urgency", k) for k in T.URGENCY_ORDER]
+    assert all(a < b for a, b in zip(urg, urg[1:]))
+    for key, out in (("necessity", "necessity"), ("urgency", "urgency")):
+        spec = systems[key].spec.outputs[out]
+        assert (spec.range.min, spec.range.max) == (0, 1)
+        assert spec.defuzzifier.method == "centroid"
+
+
+# ---------------------------------------------------------------------------------------
+# Section 3.2: fault azimuth
+# ---------------------------------------------------------------------------------------
+def mic_angles():
+    return np.array([T.MIC_SPACING_DEG * j for j in range(16)])
+
+
+def intensities(source_deg, field):
+    """Normalised intensities I_j = S_j / S_max for a source at ``source_deg``."""
+    off = np.radians(mic_angles() - source_deg)
+    if field == "cardioid":
+        s = (1 + np.cos(off)) / 2
+    elif field == "narrow":          # a sharp, non-polynomial beam: Gaussian, sigma 25 deg
+        s = np.exp(-((np.degrees(np.angle(np.exp(1j * off)))) ** 2) / (2 * 25.0 ** 2))
+    else:
+        raise ValueError(field)
+    return {f"I_{m}": v for m, v in zip(T.MICROPHONES, s / s.max())}
+
+
+def angle_error(a, b):
+    return abs((a - b + 180.0) % 360.0 - 180.0)
+
+
+def test_microphone_axes_match_the_paper(systems):
+    fis = systems["fault_azimuth"]
+    for j, m in enumerate(T.MICROPHONES):
+        # one microphone hears the source alone: the estimate is its axis
+        values = {f"I_{k}": (1.0 if k == m else 0.0) for k in T.MICROPHONES}
+        got = fis.evaluate(values)["theta_fault"]
+        assert angle_error(got, T.MIC_SPACING_DEG * j) < 1e-9, (m, got)
+
+
+def test_source_behind_circular_right_literal_wrong(systems):
+    circ, lit = systems["fault_azimuth"], systems["fault_azimuth_literal"]
+    for field in ("cardioid", "narrow"):
+        values = intensities(180.0, field)
+        assert angle_error(circ.evaluate(values)["theta_fault"], 180.0) < 0.5, field
+        literal = lit.evaluate(values)["theta_fault"]
+        # the arithmetic mean pairs +157.5 with -157.5 (and so on) and is left with
+        # 180 * w_B / sum(w): about +30 deg for the cardioid, +91 for the narrow beam
+        assert angle_error(literal, 180.0) > 60.0, f"{field}: the literal mean should be far off for a source behind, got {literal}"
+    # ahead, the two forms agree
+    values = intensities(0.0, "cardioid")
+    assert circ.evaluate(values)["theta_fault"] == pytest.approx(0.0, abs=1e-9)
+    assert lit.evaluate(values)["theta_fault"] == pytest.approx(0.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("field, tolerance", [("cardioid", 1e-6), ("narrow", 1.5)])
+def test_sources_all_round(systems, field, tolerance):
+    fis = systems["fault_azimuth"]
+    sources = np.concatenate([np.arange(-180.0, 180.0, 22.5),           # on every microphone
+                              np.arange(-180.0, 180.0, 22.5) + 11.25,   # half-way between
+                              np.arange(-180.0, 180.0, 22.5) + 5.0])    # elsewhere
+    worst = 0.0
+    for src in sources:
+        got = fis.evaluate(intensities(src, field))["theta_fault"]
+        worst = max(worst, angle_error(got, src))
+        assert angle_error(got, src) < tolerance, (field, src, got)
+    assert worst < tolerance
+
+
+# ---------------------------------------------------------------------------------------
+# The hierarchy file
+# ---------------------------------------------------------------------------------------
+def test_hierarchy_file():
+    data = yaml.safe_load((RULEBASES / "diagnostic_robot.yaml").read_text())
+    assert data["rulebases"] == {
+        "fault_azimuth": "fault_azimuth.yaml", "navigation": "navigation.yaml",
+        "static_avoidance": "static_avoidance.yaml", "dynamic_avoidance": "dynamic_avoidance.yaml",
+        "necessity": "necessity.yaml", "urgency": "urgency.yaml",
+    }
+    assert data["switching"]["avoid_threshold"] == T.T_AVOID
+    sb = data["safety_boundary"]
+    assert sb["k_s"] == 2.0
+    assert data["equipment"]["protection_margin_m"] == 0.3
+    r_sta = sb["v_max_mps"] ** 2 / (2 * sb["a_max_mps2"]) + sb["v_max_mps"] * sb["t_delay_s"] + sb["sensor_error_m"]
+    assert 0.1 < r_sta < 1.0, r_sta
+    assert sb["v_max_mps"] == pytest.approx(0.1)   # the desired speed of every paper test
+
+
+def test_hierarchy_loads_with_the_controller():
+    hierarchy = pytest.importorskip("fuzzy_diag.scenarios.hierarchy")
+    h = hierarchy.load_hierarchy(RULEBASES / "diagnostic_robot.yaml")
+    assert set(h.systems) == set(hierarchy.ROLES)
+
+
+def test_cli_validates_every_rule_file():
+    from typer.testing import CliRunner
+
+    from fuzzy_diag.cli.main import app
+
+    files = [str(p) for p in sorted(RULEBASES.glob("*.yaml"))]
+    result = CliRunner().invoke(app, ["validate", *files])
+    assert result.exit_code == 0, result.output
