@@ -23,7 +23,11 @@ PathKey = tuple[Hashable, ...]
 _MERGE_TAG = "tag:yaml.org,2002:merge"
 
 
-class _Loader(yaml.SafeLoader):
+# libyaml's parser when PyYAML was built with it (about 10× faster), else pure Python.
+_BaseLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _Loader(_BaseLoader):  # type: ignore[misc, valid-type]
     """SafeLoader with YAML 1.2 booleans: only true/false are booleans.
 
     Under YAML 1.1 rules ``on``, ``off``, ``yes``, ``no`` are booleans, so a term named
