@@ -24,6 +24,8 @@ from typing import Callable
 
 import numpy as np
 
+from fuzzyspec.errors import Location, SpecError
+
 from . import sensing
 from .controller import NAVIGATION, Decision, HierarchicalController
 from .hierarchy import Hierarchy, load_hierarchy
@@ -69,6 +71,7 @@ class Simulation:
     def __init__(self, world: World, hierarchy: Hierarchy | None = None):
         self.world = world
         self.hierarchy = hierarchy or load_hierarchy(world.hierarchy_path)
+        check_protection_margin(world, self.hierarchy)
         self.controller = HierarchicalController(self.hierarchy)
         self.robot = Robot.at_centre(world.profile, *world.start)
         self.rng = np.random.default_rng(world.seed)
@@ -102,6 +105,18 @@ class Simulation:
     def fault_distance(self) -> float:
         fx, fy = self.robot.front_centre()
         return math.hypot(fx - self.world.fault[0], fy - self.world.fault[1])
+
+
+def check_protection_margin(world: World, hierarchy: Hierarchy) -> None:
+    """The world's protection boundary must be the one the rule files were designed for.
+
+    ``d_boundary`` is measured to the world's boundary; the hierarchy states the margin
+    its breakpoints assume. Two different numbers would be a silent mismatch.
+    """
+    ours, theirs = world.protection_margin, hierarchy.spec.equipment.protection_margin_m
+    if abs(ours - theirs) > 1e-9:
+        raise SpecError.at(Location(world.source), f"world.protection_margin_m is {ours:g} m but the controller "
+                           f"{hierarchy.source} is designed for equipment.protection_margin_m {theirs:g} m")
 
 
 def run(world: World, *, hierarchy: Hierarchy | None = None, progress: ProgressCallback | None = None) -> RunResult:

@@ -119,3 +119,18 @@ def test_inputs_follow_the_contract(controller):
     assert a.block == pytest.approx(decision.theta_fault - 30, abs=1e-9)
     assert a.moving and a.safety_radius > controller.r_safe_static
     assert a.breached == pytest.approx(a.distance / a.safety_radius)
+
+
+def test_centre_distance_option_measures_centre_to_centre(controller):
+    from fuzzy_diag.scenarios.hierarchy import Hierarchy
+
+    h = controller.h
+    safety = h.spec.safety_boundary.model_copy(update={"distance": "centre"})
+    centred = HierarchicalController(Hierarchy(h.spec.model_copy(update={"safety_boundary": safety}), h.source, h.systems))
+    centre = at_bearing(0, 0.8)
+    perception = scene([("o", centre, (0.0, 0.0), 0.2)])
+    by_centre = centred.decide(perception)[1].assessments[0]
+    by_clearance = controller.decide(perception)[1].assessments[0]
+    assert by_centre.distance == pytest.approx(0.8)
+    assert by_clearance.distance == pytest.approx(0.8 - 0.2145 - 0.2)
+    assert by_centre.breached > by_clearance.breached

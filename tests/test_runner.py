@@ -126,3 +126,11 @@ def test_a_gif_can_be_written(tmp_path):
 def test_static_obstacle_straight_between_robot_and_fault():
     result = run(load_world(EXAMPLES / "static_obstacle.yaml", ["fault.position.x=1.5"]))
     assert result.outcome == "arrived"
+
+
+def test_a_protection_margin_the_controller_was_not_designed_for_is_refused():
+    from fuzzyspec.errors import SpecError
+
+    world = load_world(EXAMPLES / "navigation.yaml", ["world.protection_margin_m=0.5"])
+    with pytest.raises(SpecError, match="protection_margin_m is 0.5 m but the controller"):
+        run(world)
