@@ -22,15 +22,15 @@ switching:
 
 safety_boundary:
   # R_safe_sta = v_max^2 / (2 a_max) + v_max * t_delay + eps_sensor
-  #            = 0.05 m + 0.05 m + 0.15 m = 0.25 m  (d_obs measured as clearance)
+  #            = 0.05 m + 0.05 m + 0.30 m = 0.40 m  (d_obs measured as clearance)
   # R_safe_dyn = R_safe_sta + k * v_rel^2 / (2 a_max); head-on at 0.1 + 0.1 m/s:
-  #            = 0.25 + 2 * 0.04 / 0.2 = 0.65 m. (The paper's k term is not dimensionally a
+  #            = 0.40 + 2 * 0.04 / 0.2 = 0.80 m. (The paper's k term is not dimensionally a
   #            length: with k in s the sum has m and m*s; we use the numbers as the paper
   #            does, in SI units.)
   v_max_mps: 0.1        # the configured top speed = the desired 0.1 m/s of every paper test (P6 cruise)
   a_max_mps2: 0.1       # P6, the largest traction level; also the drag deceleration at 0.1 m/s with zero traction (tau = 1 s), a lower bound on braking
   t_delay_s: 0.5        # perception + decision + actuation: ~0.1 s sensing, control step, and the steering servo (90 deg/s) reaching 20 deg in ~0.25 s
-  sensor_error_m: 0.15  # ~0.05 m range error of vision at 1-2 m, plus 0.10 m manoeuvring margin (see notes): a tuning value, not a sensor datum
+  sensor_error_m: 0.30  # ~0.05 m vision range error at 1-2 m plus 0.25 m manoeuvring margin (see notes): a tuning value, not a sensor datum
   k_s: 2.0              # paper Section 4.2.1: k = 2 s
   distance: clearance   # footprint (429 x 190 mm rectangle) to obstacle surface; the paper's results quote clearances, its formula uses centres, which with a 0.2 m obstacle would breach only after contact for R_safe < 0.42 m
 
@@ -38,11 +38,12 @@ equipment:
   protection_margin_m: 0.3   # paper Section 3.3.1 (2): the protection boundary is 0.3 m in front of the equipment
 
 notes: >-
-  Why R_safe_sta = 0.25 m: with the avoidance lock L3 = 20 deg (R = 0.69 m) the centre of
-  mass gains the 0.30 m of lateral offset needed to pass a 0.2 m-radius obstacle dead
-  ahead (0.2 m + half the 0.19 m width) after about 0.57 m of travel, i.e. with roughly
-  0.15 m of clearance in front of the bumper (0.215 m ahead of the centre of mass);
-  avoidance is triggered a little outside the boundary (necessity reaches 0.5 at
-  L = d / R_safe of about 1.1 for a blocking, approaching obstacle), and the extra 0.1 m
-  covers the steering-rate lag and the blending of E and PC levels. All four parameters
-  are first choices to be tuned against the scenarios.
+  Why R_safe_sta = 0.40 m: turning at the avoidance level L3 = 20 deg (R = 0.69 m at the
+  rear axle) the robot's outer front corner sweeps a circle of about 0.86 m, so a
+  0.2 m-radius obstacle dead ahead is cleared only if avoidance starts with about 0.26 m
+  between bumper and obstacle even with full steering at once; the steering then falls to
+  L2, L1 as the obstacle moves aside. With 0.25 m (sensor margin 0.15 m) the robot hit the
+  obstacle in the static scenario with the fault straight behind it (avoidance starts at
+  L = d / R_safe of about 1.1, necessity crossing 0.5); with 0.40 m it passes at 0.10 m
+  (the paper reports 0.12 m). All four parameters are first choices, to be tuned against
+  the scenarios.

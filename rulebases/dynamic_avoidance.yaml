@@ -13,9 +13,14 @@ description: >-
   theta_obs_v = direction of the obstacle's own velocity in the robot frame, both in the
   eight 45-degree sectors F FL L BL B BR R FR (the paper says "seven" and lists eight);
   d_boundary as in navigation.yaml. Signals theta_fault and theta_boundary only set
-  signs; ties (x = 0) turn LEFT, as in static_avoidance.yaml: side(theta_fault) is
-  sgn(theta_fault) with 0 read as +1, side(-theta_boundary) is -sgn(theta_boundary) with 0
-  read as +1.
+  signs. Table 5's sgn(theta_fault) * L3 cells (obstacle F or B, moving F or B) are
+  written rotation-invariantly, as in static_avoidance.yaml, so that a head-on obstacle
+  with the fault behind it (the paper's dyn-1) does not make the steering flip sign as the
+  robot turns: obstacle F -> side(theta_fault - theta_obs); obstacle B -> the same with
+  the obstacle's bearing mirrored through the robot (theta_obs - 180 * side(theta_obs),
+  i.e. the direction it comes from, seen ahead). At the sector centres (0 and 180) both
+  are exactly the paper's sgn(theta_fault). side(x) is sgn(x) with 0 read as +1, so ties
+  turn LEFT (paper 6.3); side(-theta_boundary) is -sgn(theta_boundary), ties left.
 type: takagi_sugeno
 
 operators: {and: product, or: max}
@@ -128,8 +133,10 @@ tables:
     given: {breached: PC, d_boundary: [F, M]}
     columns: {input: theta_obs_v, terms: [F, B, FL, L, BL, FR, R, BR]}
     rows:
-      - when: {theta_obs: [F, B]}
-        cells: {F: "side(theta_fault) * L3", B: "side(theta_fault) * L3", FL: -L3, L: 0, BL: +L3, FR: +L3, R: 0, BR: -L3}
+      - when: {theta_obs: F}       # the paper's row "F, B", split only to give each its rotation-invariant sign
+        cells: {F: "side(theta_fault - theta_obs) * L3", B: "side(theta_fault - theta_obs) * L3", FL: -L3, L: 0, BL: +L3, FR: +L3, R: 0, BR: -L3}
+      - when: {theta_obs: B}
+        cells: {F: "side(theta_fault - (theta_obs - 180 * side(theta_obs))) * L3", B: "side(theta_fault - (theta_obs - 180 * side(theta_obs))) * L3", FL: -L3, L: 0, BL: +L3, FR: +L3, R: 0, BR: -L3}
       - when: {theta_obs: FL}
         cells: {F: 0, B: 0, FL: 0, L: 0, BL: 0, FR: +L2, R: 0, BR: -L2}
       - when: {theta_obs: BL}
@@ -165,8 +172,10 @@ tables:
     given: {breached: E, d_boundary: [F, M]}
     columns: {input: theta_obs_v, terms: [F, B, FL, L, BL, FR, R, BR]}
     rows:
-      - when: {theta_obs: [F, B]}
-        cells: {F: "side(theta_fault) * L3E", B: "side(theta_fault) * L3E", FL: -L3E, L: 0, BL: +L3E, FR: +L3E, R: 0, BR: -L3E}
+      - when: {theta_obs: F}       # the paper's row "F, B", split only to give each its rotation-invariant sign
+        cells: {F: "side(theta_fault - theta_obs) * L3E", B: "side(theta_fault - theta_obs) * L3E", FL: -L3E, L: 0, BL: +L3E, FR: +L3E, R: 0, BR: -L3E}
+      - when: {theta_obs: B}
+        cells: {F: "side(theta_fault - (theta_obs - 180 * side(theta_obs))) * L3E", B: "side(theta_fault - (theta_obs - 180 * side(theta_obs))) * L3E", FL: -L3E, L: 0, BL: +L3E, FR: +L3E, R: 0, BR: -L3E}
       - when: {theta_obs: FL}
         cells: {F: 0, B: 0, FL: 0, L: 0, BL: 0, FR: +L2E, R: 0, BR: -L2E}
       - when: {theta_obs: BL}

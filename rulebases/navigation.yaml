@@ -19,13 +19,13 @@ on_out_of_range: clip
 
 constants:
   # --- steering levels (deg, commanded front-wheel angle; + = left, - = right) ----------
-  # Geometric-ish ladder up to just under the steering lock atan(0.25/0.5) = 26.57 deg.
+  # A ladder up to just under the steering lock atan(0.25/0.5) = 26.57 deg.
   # Turning radius R = 0.25 m / tan(level) is given in each note.
-  L1: {value: 3.0, unit: deg, note: "gentle correction, R = 4.8 m: a fault slightly off-axis while the nearest equipment lies elsewhere (Table 1 row L)"}
-  L2: {value: 6.0, unit: deg, note: "R = 2.4 m: mild turn"}
-  L3: {value: 10.0, unit: deg, note: "R = 1.42 m: moderate turn; largest turn allowed when delta_theta is Large (suppressed steering)"}
-  L4: {value: 15.0, unit: deg, note: "R = 0.93 m: firm turn"}
-  L5: {value: 20.0, unit: deg, note: "R = 0.69 m: strong turn"}
+  L1: {value: 5.0, unit: deg, note: "gentle correction, R = 2.9 m: fault slightly off-axis while the nearest equipment lies elsewhere (Table 1 row L)"}
+  L2: {value: 10.0, unit: deg, note: "R = 1.42 m: mild turn; with 6 deg the robot could not turn toward a fault at -60 deg along a wall (static scenario, fault behind the obstacle)"}
+  L3: {value: 15.0, unit: deg, note: "R = 0.93 m: moderate turn; the largest turn allowed when delta_theta is Large (suppressed steering)"}
+  L4: {value: 18.0, unit: deg, note: "R = 0.77 m: firm turn"}
+  L5: {value: 22.0, unit: deg, note: "R = 0.62 m: strong turn"}
   L6: {value: 25.0, unit: deg, note: "R = 0.54 m: near full lock (26.57 deg), 1.6 deg margin so the command stays holdable"}
   # --- traction levels (m/s^2, commanded acceleration; cruise speed = level * 1 s) -----
   P6: {value: 0.100, unit: m/s^2, note: "cruises at the desired 0.1 m/s (paper Section 6); also a_max of the safety boundary"}

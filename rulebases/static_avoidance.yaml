@@ -12,11 +12,19 @@ description: >-
   obstacle bearing (the paper's theta_sta_obs), d_boundary and delta_theta as in
   navigation.yaml (same partitions). Signals theta_fault and theta_boundary enter only
   the sign of the Z-column consequents.
-  Sign tie-break: the paper writes sgn(theta_fault) * L3 and -sgn(theta_boundary) * L3;
-  with sgn(0) = 0 an obstacle dead ahead with the fault dead ahead would get no steering at
-  all. The consequents use side(theta_fault) (= sgn, but +1 at 0) and side(-theta_boundary)
-  (= -sgn(theta_boundary), but +1 at 0): ties turn LEFT, the choice the paper reports for
-  its head-on case (Section 6.3).
+  Z column, F/M rows (obstacle ahead, "steer toward the fault"): the paper writes
+  sgn(theta_fault) * L3. Read literally this chatters when the fault lies behind the
+  obstacle: turning left moves a dead-ahead fault to the right, the sign flips, and the
+  robot weaves into the obstacle (tests/test_runner.py found it). We write
+  side(theta_fault - theta_obs) * L3: pass the obstacle on the side the fault lies
+  relative to the OBSTACLE. A heading change shifts both bearings alike, so the sign no
+  longer flips as the robot turns; at the Z centre (theta_obs = 0) it is exactly the
+  paper's sgn(theta_fault), and inside Z (|theta_obs| < 30) it has the paper's sign
+  whenever |theta_fault| >= 30 (the difference is left unwrapped on purpose, so a fault
+  behind the robot keeps the paper's sgn(theta_fault)).
+  Ties: side(x) is +1 for x >= 0 (sgn with 0 read as +1), so a fault exactly behind the
+  obstacle, or equipment dead ahead (side(-theta_boundary) = -sgn(theta_boundary) with 0
+  read as +1), turns LEFT, the choice the paper reports for its head-on case (6.3).
 type: takagi_sugeno
 
 operators: {and: product, or: max}
@@ -26,7 +34,7 @@ on_out_of_range: clip
 constants:
   # --- steering levels (deg, commanded front-wheel angle, + = left) -------------------
   # Avoidance levels are larger than the navigation ones: L3 must swing the robot round a
-  # 0.2 m obstacle dead ahead that is only about R_safe (0.25 m) away.
+  # 0.2 m obstacle dead ahead that is only about R_safe (0.40 m, diagnostic_robot.yaml) away.
   L1: {value: 8.0, unit: deg, note: "obstacle well off-axis (MP/MN, ~60 deg): mild turn away, R = 1.78 m"}
   L2: {value: 14.0, unit: deg, note: "obstacle slightly off-axis (SP/SN, ~30 deg): firm turn away, R = 1.0 m"}
   L3: {value: 20.0, unit: deg, note: "obstacle dead ahead: strong turn, R = 0.69 m, 6.6 deg short of the lock"}
@@ -127,7 +135,7 @@ tables:
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
       - when: {d_boundary: [F, M]}
-        cells: {Z: "side(theta_fault) * L3", SP: -L2, SN: +L2, MP: -L1, MN: +L1, HP: 0, HN: 0}
+        cells: {Z: "side(theta_fault - theta_obs) * L3", SP: -L2, SN: +L2, MP: -L1, MN: +L1, HP: 0, HN: 0}
       - when: {d_boundary: [N, VN]}
         cells: {Z: "side(-theta_boundary) * L3", SP: -L2, SN: +L2, MP: -L1, MN: +L1, HP: 0, HN: 0}
 
@@ -137,7 +145,7 @@ tables:
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
       - when: {d_boundary: [F, M]}
-        cells: {Z: "side(theta_fault) * L3E", SP: -L2E, SN: +L2E, MP: -L1E, MN: +L1E, HP: 0, HN: 0}
+        cells: {Z: "side(theta_fault - theta_obs) * L3E", SP: -L2E, SN: +L2E, MP: -L1E, MN: +L1E, HP: 0, HN: 0}
       - when: {d_boundary: [N, VN]}
         cells: {Z: "side(-theta_boundary) * L3E", SP: -L2E, SN: +L2E, MP: -L1E, MN: +L1E, HP: 0, HN: 0}
 

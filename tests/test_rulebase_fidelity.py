@@ -527,3 +527,20 @@ def test_cli_validates_every_rule_file():
     files = [str(p) for p in sorted(RULEBASES.glob("*.yaml"))]
     result = CliRunner().invoke(app, ["validate", *files])
     assert result.exit_code == 0, result.output
+
+
+def test_obstacle_ahead_side_does_not_flip_as_the_robot_turns(systems):
+    """Z-column "steer toward the fault": written relative to the obstacle, so turning the
+    robot (which shifts theta_fault and theta_obs alike) cannot flip the sign (chatter).
+    With the paper's literal sgn(theta_fault) it flips as soon as theta_fault crosses 0."""
+    stat, dyn = systems["static_avoidance"], systems["dynamic_avoidance"]
+    turns = np.linspace(-8.0, 8.0, 33)       # robot heading changes, deg
+    fault, obstacle = 2.0, -1.0              # fault 3 deg left of the obstacle, both ahead
+    s = stat.evaluate({"breached": np.full_like(turns, centre(stat, "breached", "PC")),
+                       "theta_obs": obstacle - turns, "theta_fault": fault - turns, "d_boundary": 1.0,
+                       "delta_theta": 120.0, "theta_boundary": 90.0})["steering"]
+    assert np.all(s > 0), s
+    d = dyn.evaluate({"breached": np.full_like(turns, centre(dyn, "breached", "PC")),
+                      "theta_obs": obstacle - turns, "theta_obs_v": 180.0 - turns,
+                      "theta_fault": fault - turns, "d_boundary": 1.0, "theta_boundary": 90.0})["steering"]
+    assert np.all(d > 0), d
