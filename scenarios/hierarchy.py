@@ -18,10 +18,7 @@ from fuzzyspec.errors import Problem, SpecError
 from fuzzyspec.source import read_document
 from fuzzyspec.validation import validate
 
-try:  # the public name, once fuzzyspec exports it
-    from fuzzyspec import load as load_rule_file
-except ImportError:  # pragma: no cover - until then
-    from fuzzyspec.loader import load as load_rule_file
+from fuzzyspec import load as load_rule_file
 
 ROLES = ("fault_azimuth", "navigation", "static_avoidance", "dynamic_avoidance", "necessity", "urgency")
 
