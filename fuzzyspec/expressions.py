@@ -10,7 +10,8 @@ Grammar::
 Names are constants (folded to numbers when the expression is bound) or variables
 (inputs and signals, read from the evaluation environment as crisp numpy values).
 Functions: ``sgn`` (sign, 0 at 0), ``side`` (+1 for x ≥ 0, −1 otherwise: a sign that
-never vanishes, for "turn toward the fault, left on a tie"), ``abs``, ``min``, ``max``.
+never vanishes, for "turn toward the fault, left on a tie"), ``abs``, ``min``, ``max``,
+``wrap(x, period=360)`` (x into [−period/2, period/2): the difference of two angles).
 """
 
 from __future__ import annotations
@@ -30,12 +31,20 @@ def _side(x: Value) -> Value:
     return np.where(np.asarray(x) >= 0.0, 1.0, -1.0)
 
 
-FUNCTIONS: dict[str, tuple[Callable[..., Value], int | None]] = {
-    "sgn": (np.sign, 1),
-    "side": (_side, 1),
-    "abs": (np.abs, 1),
-    "min": (lambda *a: np.minimum.reduce(np.broadcast_arrays(*a)), None),
-    "max": (lambda *a: np.maximum.reduce(np.broadcast_arrays(*a)), None),
+def _wrap(x: Value, period: Value = 360.0) -> Value:
+    """x wrapped into [-period/2, period/2): the difference of two angles."""
+    half = np.asarray(period) / 2.0
+    return (np.asarray(x) + half) % np.asarray(period) - half
+
+
+# name -> (function, fewest arguments, most arguments or None for any number)
+FUNCTIONS: dict[str, tuple[Callable[..., Value], int, int | None]] = {
+    "sgn": (np.sign, 1, 1),
+    "side": (_side, 1, 1),
+    "abs": (np.abs, 1, 1),
+    "wrap": (_wrap, 1, 2),
+    "min": (lambda *a: np.minimum.reduce(np.broadcast_arrays(*a)), 1, None),
+    "max": (lambda *a: np.maximum.reduce(np.broadcast_arrays(*a)), 1, None),
 }
 
 
@@ -183,9 +192,10 @@ class _Parser:
             self.take()
             arguments.append(self.expr())
         self.take(")")
-        arity = FUNCTIONS[function][1]
-        if arity is not None and len(arguments) != arity:
-            raise ExpressionError(f"'{function}' takes {arity} argument(s), got {len(arguments)}")
+        _, fewest, most = FUNCTIONS[function]
+        if len(arguments) < fewest or (most is not None and len(arguments) > most):
+            expected = f"{fewest}" if fewest == most else f"{fewest} to {most}" if most else f"at least {fewest}"
+            raise ExpressionError(f"'{function}' takes {expected} argument(s), got {len(arguments)}")
         return Call(function, tuple(arguments))
 
 

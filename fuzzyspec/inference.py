@@ -206,6 +206,8 @@ class FuzzySystem:
         x = np.asarray(x, dtype=float)
         for i in self._inputs:
             if i.name == name:
+                if i.spec.circular is not None:  # the same wrap as evaluate()
+                    x = (x - i.spec.range.min) % i.spec.circular.period + i.spec.range.min
                 return dict(zip(i.labels, i.memberships(x)))
         spec = self.spec.outputs.get(name)
         if spec is not None and spec.terms:

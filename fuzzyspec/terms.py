@@ -23,9 +23,10 @@ def _resolve_constant(value: Any, info: ValidationInfo) -> Any:
     """Replace a constant's name by its value (the loader supplies the constants)."""
     if isinstance(value, str) and not _looks_numeric(value):
         constants = (info.context or {}).get("constants", {})
-        name = value.strip()
+        text = value.strip()
+        sign, name = (-1.0, text[1:].strip()) if text.startswith("-") else (1.0, text.lstrip("+").strip())
         if name in constants:
-            return constants[name]
+            return sign * constants[name]
         raise ValueError(f"unknown constant '{name}'{did_you_mean(name, constants)}")
     return value
 

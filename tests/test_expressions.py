@@ -29,6 +29,10 @@ def value(text, constants=None, env=None):
         ("sgn(0)", 0.0),
         ("side(0)", 1.0),
         ("side(-2)", -1.0),
+        ("wrap(190)", -170.0),
+        ("wrap(-180)", -180.0),
+        ("wrap(540)", -180.0),
+        ("wrap(7, 4)", -1.0),
     ],
 )
 def test_arithmetic(text, expected):
@@ -66,6 +70,7 @@ def test_text_form_reparses_to_the_same_tree():
         ("2 ** 3", "unexpected '\\*'"),
         ("foo(1)", "unknown function 'foo'"),
         ("sgn(1, 2)", "takes 1 argument"),
+        ("wrap(1, 2, 3)", "takes 1 to 2 argument"),
         ("__import__('os')", "unexpected character"),
         ("a.b", "unexpected"),
     ],

@@ -147,6 +147,11 @@ def test_a_set_centred_on_180_covers_minus_180():
     assert fis.explain({"angle": 170.0}).inputs["angle"].memberships["L"] == 1.0
 
 
+def test_memberships_for_plots_wrap_like_evaluate():
+    fis = fuzzyspec.loads(CIRCULAR)
+    assert fis.memberships("angle", np.array([190.0]))["B"] == pytest.approx(fis.memberships("angle", np.array([-170.0]))["B"])
+
+
 def test_circular_inputs_wrap_any_angle():
     fis = fuzzyspec.loads(CIRCULAR)
     assert fis.evaluate({"angle": 190.0}) == fis.evaluate({"angle": -170.0})

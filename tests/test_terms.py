@@ -93,6 +93,8 @@ def test_nan_and_unknown_parameters_are_refused():
 def test_parameters_may_name_constants():
     t = term_from_data({"shape": "triangle", "a": "NEG", "b": 0, "c": "W"}, {"W": 30.0, "NEG": -30.0})
     assert (t.a, t.b, t.c) == (-30.0, 0.0, 30.0)
+    signed = term_from_data({"shape": "triangle", "a": "-W", "b": 0, "c": "+W"}, {"W": 30.0})
+    assert (signed.a, signed.c) == (-30.0, 30.0)
     with pytest.raises(ValidationError, match="unknown constant 'Wx' \\(did you mean 'W'\\?\\)"):
         term_from_data({"shape": "triangle", "a": 0, "b": 1, "c": "Wx"}, {"W": 30.0})
 
