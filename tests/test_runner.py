@@ -121,8 +121,8 @@ def test_a_gif_can_be_written(tmp_path):
     assert (tmp_path / "run.gif").read_bytes()[:6] in (b"GIF89a", b"GIF87a")
 
 
-@pytest.mark.xfail(strict=True, reason="Table 3 cell Z = sgn(theta_fault)*L3 chatters when the fault is "
-                                       "straight behind the obstacle (see static_obstacle.yaml)")
+@pytest.mark.xfail(strict=True, reason="after passing the obstacle on the left the robot stops on the "
+                                       "protection boundary ~0.4 m from the fault (see static_obstacle.yaml)")
 def test_static_obstacle_straight_between_robot_and_fault():
     result = run(load_world(EXAMPLES / "static_obstacle.yaml", ["fault.position.x=1.5"]))
     assert result.outcome == "arrived"

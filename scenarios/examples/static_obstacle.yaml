@@ -16,9 +16,9 @@ fault:
   # GAP: the paper gives nav-d's fault only in its figure (Fig. 26d). It lies to the
   # right (13 deg right of straight ahead from the start), so the rightward avoidance
   # "considering the fault point direction" that the paper reports is the one the rules
-  # choose. Known limitation (tests/test_runner.py, xfail): with the fault within about
-  # 0.3 m of straight behind the obstacle, the Table 3 cell Z = sgn(theta_fault) * L3
-  # flips sign every step as theta_fault crosses 0 and the robot creeps into the obstacle.
+  # choose. Known limitation (tests/test_runner.py, xfail): with the fault straight
+  # behind the obstacle (x = 1.5) the robot passes it on the left, then stops on the
+  # protection boundary about 0.4 m left of the fault, outside the 0.3 m success radius.
   position: {x: 2.2, y: 3.0}
   strength: 1.0
 
