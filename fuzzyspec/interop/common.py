@@ -1,0 +1,234 @@
+"""What the FLL and FIS exporters and importers share.
+
+Export works on a loaded :class:`~fuzzyspec.FuzzySystem` (tables already expanded to
+rules, constants folded) and collects every refusal as a located
+:class:`~fuzzyspec.SpecError`, so the user sees each rule the target format cannot
+say, with its place in the rule file. Import builds a plain rule-file mapping, checks
+it with :func:`fuzzyspec.loads` and dumps it as readable YAML.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Any, Iterable
+
+import numpy as np
+import yaml
+
+from ..errors import Location, Problem, SpecError
+from ..inference import FuzzySystem
+from ..rules import Rule
+from ..spec import InputSpec
+from ..terms import Power, RightShoulder, Term
+
+# Written into exported files so that our own importer can restore what the target
+# format has no word for (a circular input, a Mamdani resolution for FIS).
+ANNOTATION = "fuzzy-diag:"
+WRAP_SUFFIX = "_wrap"
+
+
+def number(value: float) -> str:
+    """Shortest text that reads back as the same float, never in exponent form.
+
+    fuzzylite's Function parser reads ``1e-3`` as a variable name, so every number we
+    write is positional; ``repr`` round-trips, and so does this.
+    """
+    value = float(value)
+    if math.isinf(value):
+        return "inf" if value > 0 else "-inf"
+    return np.format_float_positional(value, unique=True, trim="-")
+
+
+class Refusals:
+    """Everything a target format cannot say, each at the place in the rule file."""
+
+    def __init__(self, fis: FuzzySystem, target: str):
+        self.fis, self.target = fis, target
+        self.problems: list[Problem] = []
+
+    def add(self, message: str, where: Location | None = None) -> None:
+        problem = Problem(where or Location(self.fis.source), f"cannot export to {self.target}: {message}")
+        if problem not in self.problems:
+            self.problems.append(problem)
+
+    def rule(self, rule: Rule, message: str) -> None:
+        self.add(f"{rule.origin}: {message}", rule.location)
+
+    def raise_any(self) -> None:
+        if self.problems:
+            raise SpecError(self.problems)
+
+
+# -- terms as a target sees them ---------------------------------------------------------
+def exportable_term(term: Term) -> Term | None:
+    """The term itself, or an exact rewrite; None when it has no counterpart.
+
+    ``power`` with exponent 1 is a ramp, i.e. a right shoulder; any other exponent is a
+    curve neither format has.
+    """
+    if isinstance(term, Power):
+        if term.exponent == 1.0:
+            return RightShoulder(a=term.zero, b=term.one)
+        return None
+    return term
+
+
+def shifted(term: Term, offset: float) -> Term:
+    """The same shape moved by ``offset`` along x."""
+    moved = {name: value + offset for name, value in term.parameters().items() if name not in ("sigma", "level", "exponent")}
+    return term.model_copy(update=moved)
+
+
+@dataclass
+class ExportInput:
+    """An input as exported: its terms, with each label's pieces (its own name first).
+
+    A circular input has no counterpart in fuzzylite or MATLAB; we export it as a plain
+    input over its range, and a term that reaches past one end of the range gets a
+    second piece, shifted by one period, that covers what wraps round to the other end
+    (``Approach`` and ``Approach_wrap``). The membership of a label is the OR (max) of
+    its pieces. Exact for values already wrapped into the range, which the caller of the
+    exported system must do.
+    """
+
+    name: str
+    spec: InputSpec
+    terms: dict[str, Term] = field(default_factory=dict)
+    pieces: dict[str, tuple[str, ...]] = field(default_factory=dict)
+
+    def pieces_overlap(self, labels: Iterable[str]) -> bool:
+        """Whether two pieces of these labels can both be non-zero at one point of the range."""
+        names = [p for label in labels for p in self.pieces[label]]
+        return any(_overlap(self.terms[a], self.terms[b], self.spec) for i, a in enumerate(names) for b in names[i + 1:])
+
+
+def _overlap(first: Term, second: Term, spec: InputSpec) -> bool:
+    lo1, hi1 = first.support()
+    lo2, hi2 = second.support()
+    lo, hi = max(lo1, lo2, spec.range.min), min(hi1, hi2, spec.range.max)
+    if lo < hi:
+        return True
+    # Supports that only touch: both non-zero there only if a side is vertical.
+    return lo == hi and first.mu(lo) > 0 and second.mu(lo) > 0
+
+
+def export_input(name: str, spec: InputSpec, refusals: Refusals) -> ExportInput:
+    result = ExportInput(name, spec)
+    for label, original in spec.terms.items():
+        term = exportable_term(original)
+        if term is None:
+            refusals.add(f"input '{name}', term '{label}': {original.text()} has no counterpart in {refusals.target} "
+                         "(only triangle, trapezoid, shoulders, gaussian, singleton and constant do)")
+            continue
+        result.terms[label] = term
+        result.pieces[label] = (label,)
+    if spec.circular is not None:
+        _split_wrapping_terms(result)
+    return result
+
+
+def _split_wrapping_terms(exported: ExportInput) -> None:
+    period = exported.spec.circular.period  # type: ignore[union-attr]
+    lo, hi = exported.spec.range.min, exported.spec.range.max
+    for label, term in list(exported.terms.items()):
+        start, end = term.support()
+        open_left, open_right = term.open_ended
+        offsets = ([-period] if end > hi and not open_right else []) + ([period] if start < lo and not open_left else [])
+        names = [label]
+        for k, offset in enumerate(offsets):
+            piece = fresh_name(f"{label}{WRAP_SUFFIX}{k + 1 if len(offsets) > 1 else ''}", exported.terms)
+            exported.terms[piece] = shifted(term, offset)
+            names.append(piece)
+        exported.pieces[label] = tuple(names)
+
+
+def fresh_name(base: str, taken: Iterable[str]) -> str:
+    taken = set(taken)
+    name, n = base, 1
+    while name in taken:
+        n += 1
+        name = f"{base}{n}"
+    return name
+
+
+def always_fires(fis: FuzzySystem, inputs: dict[str, ExportInput], output: str) -> bool:
+    """Whether some rule for ``output`` fires at every point of the input ranges.
+
+    Then the "no rule fired" choice can never matter. Sufficient test: every input's
+    terms cover its range (positive somewhere on each point), and every combination of
+    one label per input is accepted by some rule of positive weight.
+    """
+    rules = [r for r in fis.rules if output in r.consequents and r.weight > 0]
+    if not rules or not all(_covers_range(inputs[n]) for n in inputs):
+        return False
+    labels = [list(fis.spec.inputs[n].terms) for n in inputs]
+    if math.prod(len(l) for l in labels) > 200_000:
+        return False
+    names = list(inputs)
+    accepted = [{c.input: set(c.labels) for c in r.clauses} for r in rules]
+    import itertools
+
+    for combination in itertools.product(*labels):
+        point = dict(zip(names, combination))
+        if not any(all(point[i] in allowed for i, allowed in clauses.items()) for clauses in accepted):
+            return False
+    return True
+
+
+def _covers_range(exported: ExportInput) -> bool:
+    """Every point of the range has a term (piece) with positive membership.
+
+    Between consecutive corners every shape is linear (or a gaussian, positive
+    everywhere), so testing the corners and the midpoints between them is exact.
+    """
+    lo, hi = exported.spec.range.min, exported.spec.range.max
+    corners = {lo, hi}
+    for term in exported.terms.values():
+        corners.update(x for x, _ in (term.breakpoints() or []) if lo <= x <= hi)
+    points = sorted(corners)
+    probes = points + [0.5 * (a + b) for a, b in zip(points, points[1:])]
+    if exported.spec.circular is not None:
+        probes = [p for p in probes if p < hi]  # hi is lo on a circle
+    return all(any(t.mu(x) > 0 for t in exported.terms.values()) for x in probes)
+
+
+# -- import: build, check and write a rule file ------------------------------------------
+IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def check_identifier(name: str, where: Location, what: str) -> str:
+    if not IDENTIFIER.match(name) or name == "any":
+        raise SpecError.at(where, f"{what} {name!r} is not usable as a name in a rule file (letters, digits, _; not 'any')")
+    return name
+
+
+def term_data(term: Term) -> dict[str, Any]:
+    return {"shape": term.shape, **{k: _plain(v) for k, v in term.parameters().items()}}
+
+
+def _plain(value: float) -> float | int:
+    return int(value) if float(value).is_integer() and abs(value) < 1e15 else float(value)
+
+
+class _Dumper(yaml.SafeDumper):
+    """Block style for sections, flow style for the small leaf mappings (terms, ranges)."""
+
+
+def _represent_dict(dumper: yaml.SafeDumper, data: dict) -> yaml.Node:
+    leaf = all(not isinstance(v, (dict, list)) for v in data.values())
+    return dumper.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=leaf and len(data) <= 6)
+
+
+_Dumper.add_representer(dict, _represent_dict)
+
+
+def dump_rule_file(data: dict[str, Any], source: str) -> str:
+    """YAML text of an imported rule file, checked by the engine's own loader."""
+    text = yaml.dump(data, Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=100)
+    text = f"# Imported by fuzzy-diag from {source}\n" + text
+    from ..loader import loads
+
+    loads(text, f"{source} (as imported)")
+    return text

@@ -1,0 +1,892 @@
+"""The FuzzyLite Language (FLL, the text format of fuzzylite and pyfuzzylite).
+
+Export mapping (exact unless said otherwise):
+
+- terms: triangle → ``Triangle a b c``; trapezoid → ``Trapezoid a b c d``;
+  left_shoulder(a, b) → ``Ramp b a`` (a decreasing ramp: 1 up to a, 0 from b);
+  right_shoulder(a, b) → ``Ramp a b``; a shoulder with a = b (a vertical step, where
+  fuzzylite's Ramp is undefined) → ``Trapezoid -inf -inf a a`` / ``Trapezoid a a inf inf``;
+  gaussian(mean, sigma) → ``Gaussian mean sigma``; singleton(at) → ``Triangle at at at``
+  (1 at ``at`` only, as fuzzylite's Triangle defines it); constant(level) → ``Constant
+  level``; power with exponent 1 → its ramp; other powers are refused.
+- a clause with several labels → ``(x is A or x is B)``; the rule block's disjunction is
+  our ``or`` (Maximum or AlgebraicSum) and is used for nothing else.
+- T–S outputs: ``WeightedAverage TakagiSugeno`` with ``aggregation: none`` (pyfuzzylite 8
+  then sums the degrees of rules that share a term: Σ w c / Σ w with the rule weights,
+  as ours). Each distinct consequent is one term: ``Constant c`` or ``Function formula``
+  (sgn(e) is written ``(gt(e, 0) - lt(e, 0))`` and side(e) ``(2 * ge(e, 0) - 1)``: exact,
+  since fuzzylite has no sign function; unary minus is fuzzylite's ``~``).
+- signals → input variables without terms (range -inf inf), read only by Functions.
+- Mamdani: implication and aggregation (Maximum; our bounded ``sum`` is BoundedSum), the
+  defuzzifier with its resolution. fuzzylite integrates with the midpoint rule over
+  ``resolution`` cells, fuzzy-diag with the trapezoid rule over ``resolution`` points;
+  we export ``resolution - 1`` cells (fuzzylite's nodes then sit halfway between ours)
+  and import ``cells + 1``. The two quadratures agree to O(step²), not exactly.
+- no rule fired: default v → ``default: v``; hold → ``lock-previous: true`` with the
+  fallback as default; error → ``default: nan`` (fuzzylite's way of saying it: the
+  output is NaN). A T–S range → ``lock-range: true`` (fuzzylite clips the output).
+- inputs: ``on_out_of_range: clip`` → ``lock-range: true`` (fuzzylite clips the value
+  to the range); ``error`` has no counterpart and is refused.
+- circular inputs: see :class:`~fuzzyspec.interop.common.ExportInput` (pieces named
+  LABEL_wrap, exact for values wrapped into [min, max)); a ``# fuzzy-diag: circular``
+  comment lets our importer restore the period. Circular outputs are refused.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from typing import Any
+
+from ..errors import Location, SpecError
+from ..expressions import Binary, Call, Name, Node, Number, Unary
+from ..inference import FuzzySystem
+from ..terms import Constant, Gaussian, LeftShoulder, RightShoulder, Singleton, Term, Trapezoid, Triangle
+from . import common
+from .common import ANNOTATION, ExportInput, Refusals, number
+
+_AND = {"product": "AlgebraicProduct", "min": "Minimum"}
+_OR = {"max": "Maximum", "probor": "AlgebraicSum"}
+_IMPLICATION = {"min": "Minimum", "product": "AlgebraicProduct"}
+_AGGREGATION = {"max": "Maximum", "sum": "BoundedSum"}
+_DEFUZZIFIER = {
+    "centroid": "Centroid",
+    "bisector": "Bisector",
+    "mean_of_maximum": "MeanOfMaximum",
+    "smallest_of_maximum": "SmallestOfMaximum",
+    "largest_of_maximum": "LargestOfMaximum",
+}
+
+
+# == export ==============================================================================
+def export_fll(fis: FuzzySystem) -> str:
+    """The FLL text of a rule file; raises SpecError naming everything FLL cannot say."""
+    refusals = Refusals(fis, "FLL")
+    spec = fis.spec
+    if spec.on_out_of_range == "error":
+        refusals.add("on_out_of_range: error has no counterpart (fuzzylite clips with lock-range or reads on); use clip")
+    inputs = {name: common.export_input(name, s, refusals) for name, s in spec.inputs.items()}
+    _check_function_variables(fis, refusals)
+    outputs = {name: _OutputTerms(name) for name in fis.output_names}
+    rules = [_rule_text(fis, k, inputs, outputs, refusals) for k in range(len(fis.rules))]
+    blocks = [f"Engine: {spec.name}"]
+    if spec.description:
+        blocks.append(f"  description: {_one_line(spec.description)}")
+    for name, exported in inputs.items():
+        blocks.extend(_input_block(exported))
+    for name in fis.signal_names:
+        blocks.extend(_signal_block(name, spec.signals[name].description))
+    for name in fis.output_names:
+        blocks.extend(_output_block(fis, name, outputs[name], refusals))
+    blocks.extend(_rule_block(fis, rules))
+    refusals.raise_any()
+    return "\n".join(blocks) + "\n"
+
+
+def _one_line(text: str) -> str:
+    return " ".join(text.replace("#", "").split())
+
+
+def fll_term(term: Term) -> str:
+    """``Shape parameters`` of one term in fuzzylite's parameter order."""
+    p = number
+    if isinstance(term, Triangle):
+        return f"Triangle {p(term.a)} {p(term.b)} {p(term.c)}"
+    if isinstance(term, Trapezoid):
+        return f"Trapezoid {p(term.a)} {p(term.b)} {p(term.c)} {p(term.d)}"
+    if isinstance(term, LeftShoulder):
+        return f"Ramp {p(term.b)} {p(term.a)}" if term.b > term.a else f"Trapezoid -inf -inf {p(term.a)} {p(term.a)}"
+    if isinstance(term, RightShoulder):
+        return f"Ramp {p(term.a)} {p(term.b)}" if term.b > term.a else f"Trapezoid {p(term.a)} {p(term.a)} inf inf"
+    if isinstance(term, Gaussian):
+        return f"Gaussian {p(term.mean)} {p(term.sigma)}"
+    if isinstance(term, Singleton):
+        return f"Triangle {p(term.at)} {p(term.at)} {p(term.at)}"
+    if isinstance(term, Constant):
+        return f"Constant {p(term.level)}"
+    raise AssertionError(f"no FLL form for {term.text()}")  # exportable_term() filters the rest
+
+
+def _input_block(exported: ExportInput) -> list[str]:
+    spec = exported.spec
+    lines = [f"InputVariable: {exported.name}"]
+    if spec.description:
+        lines.append(f"  description: {_one_line(spec.description)}")
+    if spec.circular is not None:
+        lines.append(f"  # {ANNOTATION} circular period {number(spec.circular.period)}: wrap values into "
+                     f"[{number(spec.range.min)}, {number(spec.range.max)}) before evaluating; LABEL{common.WRAP_SUFFIX} terms are the wrapped parts")
+    lines += ["  enabled: true", f"  range: {number(spec.range.min)} {number(spec.range.max)}", "  lock-range: true"]
+    lines += [f"  term: {label} {fll_term(term)}" for label, term in exported.terms.items()]
+    return lines
+
+
+def _signal_block(name: str, description: str | None) -> list[str]:
+    lines = [f"InputVariable: {name}", f"  # {ANNOTATION} signal (a crisp value read by the Function terms; no terms)"]
+    if description:
+        lines.append(f"  description: {_one_line(description)}")
+    return lines + ["  enabled: true", "  range: -inf inf", "  lock-range: false"]
+
+
+class _OutputTerms:
+    """The terms of one T–S output: one per distinct consequent, named readably."""
+
+    def __init__(self, output: str):
+        self.output = output
+        self.terms: dict[str, str] = {}  # name -> FLL term text
+        self._by_text: dict[str, str] = {}
+
+    def name_for(self, text: str, preferred: str) -> str:
+        if text not in self._by_text:
+            name = common.fresh_name(preferred, self.terms)
+            self._by_text[text] = name
+            self.terms[name] = text
+        return self._by_text[text]
+
+
+def _constant_name(fis: FuzzySystem, value: float) -> str:
+    """A constant's name for a consequent value (``L3``, ``neg_L3``), else ``c_<value>``."""
+    for name, v in fis.constants.items():
+        if v == value:
+            return name
+    for name, v in fis.constants.items():
+        if v == -value and value != 0:
+            return f"neg_{name}"
+    text = number(value).replace("-", "neg_").replace(".", "_")
+    return f"c_{text}"
+
+
+def _rule_text(fis: FuzzySystem, k: int, inputs: dict[str, ExportInput], outputs: dict[str, _OutputTerms], refusals: Refusals) -> str:
+    rule = fis.rules[k]
+    if not rule.clauses:
+        refusals.rule(rule, "a rule without conditions has no FLL form (fuzzylite needs an antecedent)")
+        return ""
+    clauses = []
+    for clause in rule.clauses:
+        exported = inputs[clause.input]
+        if any(label not in exported.pieces for label in clause.labels):
+            return ""  # the term was refused already
+        pieces = [p for label in clause.labels for p in exported.pieces[label]]
+        if len(pieces) > len(clause.labels) and fis.spec.operators.or_ != "max" and exported.pieces_overlap(clause.labels):
+            refusals.rule(rule, f"the wrapped pieces of '{clause.input}' overlap and 'or: probor' would not give their max")
+        words = [f"{clause.input} is {p}" for p in pieces]
+        clauses.append(words[0] if len(words) == 1 else "(" + " or ".join(words) + ")")
+    actions = []
+    for output, consequent in rule.consequents.items():
+        if isinstance(consequent, str):  # Mamdani: a term of the output
+            actions.append(f"{output} is {consequent}")
+            continue
+        if consequent.constant_value is not None:
+            value = consequent.constant_value
+            term = outputs[output].name_for(f"Constant {number(value)}", _constant_name(fis, value))
+        else:
+            term = outputs[output].name_for(f"Function {formula(consequent.node)}", "f")
+        actions.append(f"{output} is {term}")
+    weight = f" with {number(rule.weight)}" if rule.weight != 1.0 else ""
+    return f"if {' and '.join(clauses)} then {' and '.join(actions)}{weight}"
+
+
+def _check_function_variables(fis: FuzzySystem, refusals: Refusals) -> None:
+    """fuzzylite's Function reserves ``x`` for its own argument."""
+    uses_variables = any(not isinstance(c, str) and c.constant_value is None for r in fis.rules for c in r.consequents.values())
+    if uses_variables and "x" in fis.input_names + fis.signal_names:
+        refusals.add("a variable named 'x' cannot appear in a fuzzylite Function (the name is reserved); rename it")
+
+
+def _output_block(fis: FuzzySystem, name: str, terms: _OutputTerms, refusals: Refusals) -> list[str]:
+    spec = fis.output_spec(name)
+    policy = fis.spec.no_rule_fired(name)
+    lines = [f"OutputVariable: {name}"]
+    if spec.description:
+        lines.append(f"  description: {_one_line(spec.description)}")
+    if spec.circular is not None:
+        refusals.add(f"output '{name}' is circular (a weighted circular mean); fuzzylite has no counterpart")
+    lo, hi = (spec.range.min, spec.range.max) if spec.range else (-math.inf, math.inf)
+    default = "nan" if policy.action == "error" else number(policy.fallback)
+    if spec.range is not None and policy.action != "error" and not lo <= policy.fallback <= hi:
+        refusals.add(f"output '{name}': the no-rule-fired value {policy.fallback:g} lies outside the range, which fuzzylite would clip")
+    lines += ["  enabled: true", f"  range: {number(lo)} {number(hi)}"]
+    if fis.type == "takagi_sugeno":
+        lines += [f"  lock-range: {'true' if spec.range else 'false'}", "  aggregation: none", "  defuzzifier: WeightedAverage TakagiSugeno"]
+    else:
+        method = spec.defuzzifier.method if spec.defuzzifier else "centroid"
+        resolution = spec.defuzzifier.resolution if spec.defuzzifier else 1001
+        lines += ["  lock-range: false", f"  aggregation: {_AGGREGATION[fis.spec.operators.aggregation]}",
+                  f"  defuzzifier: {_DEFUZZIFIER[method]} {resolution - 1}"]
+    lines += [f"  default: {default}", f"  lock-previous: {'true' if policy.action == 'hold' else 'false'}"]
+    if fis.type == "takagi_sugeno":
+        lines += [f"  term: {label} {text}" for label, text in terms.terms.items()]
+    else:
+        for label, term in (spec.terms or {}).items():
+            exportable = common.exportable_term(term)
+            if exportable is None:
+                refusals.add(f"output '{name}', term '{label}': {term.text()} has no counterpart in FLL")
+            else:
+                lines.append(f"  term: {label} {fll_term(exportable)}")
+    return lines
+
+
+def _rule_block(fis: FuzzySystem, rules: list[str]) -> list[str]:
+    ops = fis.spec.operators
+    implication = _IMPLICATION[ops.implication] if fis.type == "mamdani" else "none"
+    lines = ["RuleBlock: rules", "  enabled: true", f"  conjunction: {_AND[fis.spec.and_operator]}",
+             f"  disjunction: {_OR[ops.or_]}", f"  implication: {implication}", "  activation: General"]
+    for rule, text in zip(fis.rules, rules):
+        if text:
+            lines.append(f"  # {_one_line(rule.origin)}")
+            lines.append(f"  rule: {text}")
+    return lines
+
+
+# -- consequent expressions as fuzzylite Functions ----------------------------------------
+def formula(node: Node) -> str:
+    """A consequent expression in fuzzylite's Function syntax (evaluates identically)."""
+    if isinstance(node, Number):
+        return number(node.value) if node.value >= 0 else f"~{number(-node.value)}"
+    if isinstance(node, Name):
+        return node.name
+    if isinstance(node, Unary):
+        inner = formula(node.operand)
+        return inner if node.op == "+" else f"~({inner})"
+    if isinstance(node, Binary):
+        return f"({formula(node.left)} {node.op} {formula(node.right)})"
+    args = [formula(a) for a in node.arguments]
+    if node.function == "sgn":
+        return f"(gt({args[0]}, 0) - lt({args[0]}, 0))"
+    if node.function == "side":
+        return f"(2 * ge({args[0]}, 0) - 1)"
+    return f"{node.function}({', '.join(args)})"
+
+
+# == import ==============================================================================
+@dataclass
+class _Line:
+    number: int
+    key: str
+    value: str
+
+
+_TERM_SHAPES = ("Triangle", "Trapezoid", "Ramp", "Gaussian", "Constant", "Function")
+
+
+def import_fll(text: str, file: str = "<fll>") -> str:
+    """A rule file (YAML text) from FLL text; raises SpecError ``file:line: problem``."""
+    blocks = _blocks(text, file)
+    return _Importer(blocks, file).rule_file()
+
+
+def _blocks(text: str, file: str) -> list[tuple[_Line, list[_Line], list[str]]]:
+    """(header, lines, annotations) per component, keeping line numbers."""
+    blocks: list[tuple[_Line, list[_Line], list[str]]] = []
+    for number_, raw in enumerate(text.splitlines(), start=1):
+        content, _, comment = raw.partition("#")
+        if comment.strip().startswith(ANNOTATION) and blocks:
+            blocks[-1][2].append(comment.strip()[len(ANNOTATION):].strip())
+        if not content.strip():
+            continue
+        key, sep, value = content.partition(":")
+        if not sep:
+            raise SpecError.at(Location(file, number_), f"expected 'key: value', found {content.strip()!r}")
+        line = _Line(number_, key.strip(), value.strip())
+        if line.key in ("Engine", "InputVariable", "OutputVariable", "RuleBlock"):
+            blocks.append((line, [], []))
+        elif not blocks:
+            raise SpecError.at(Location(file, number_), f"'{line.key}' before any 'Engine:', 'InputVariable:', 'OutputVariable:' or 'RuleBlock:'")
+        else:
+            blocks[-1][1].append(line)
+    return blocks
+
+
+class _Importer:
+    def __init__(self, blocks, file: str):
+        self.blocks, self.file = blocks, file
+        self.name = "imported"
+        self.description = ""
+        self.inputs: dict[str, dict[str, Any]] = {}
+        self.signals: dict[str, dict[str, Any]] = {}
+        self.outputs: dict[str, dict[str, Any]] = {}
+        self.output_kind: dict[str, str] = {}  # "takagi_sugeno" | "mamdani"
+        self.ts_terms: dict[str, dict[str, Any]] = {}  # output -> term -> consequent
+        self.constants: dict[str, float] = {}
+        self.operators: dict[str, str] | None = None
+        self.rules: list[dict[str, Any]] = []
+        self.out_of_range = "clip"
+
+    def at(self, line: _Line) -> Location:
+        return Location(self.file, line.number)
+
+    def fail(self, line: _Line, message: str) -> SpecError:
+        return SpecError.at(self.at(line), message)
+
+    def rule_file(self) -> str:
+        for header, lines, notes in self.blocks:
+            handler = getattr(self, f"_{header.key}")
+            handler(header, lines, notes)
+        first = self.blocks[0][0] if self.blocks else _Line(1, "", "")
+        if not self.inputs:
+            raise self.fail(first, "no input variable with terms")
+        if not self.outputs:
+            raise self.fail(first, "no output variable")
+        if not self.rules:
+            raise self.fail(first, "no rules")
+        kinds = set(self.output_kind.values())
+        if len(kinds) > 1:
+            raise self.fail(first, "mixes Takagi-Sugeno (WeightedAverage) and Mamdani outputs; a rule file is one or the other")
+        data: dict[str, Any] = {"schema_version": 1, "name": self.name}
+        if self.description:
+            data["description"] = self.description
+        data["type"] = kinds.pop()
+        data["operators"] = self.operators or {}
+        data["on_no_rule_fired"] = {"action": "error"}
+        data["on_out_of_range"] = self.out_of_range
+        if self.constants:
+            data["constants"] = {k: common._plain(v) for k, v in self.constants.items()}
+        data["inputs"] = self.inputs
+        if self.signals:
+            data["signals"] = self.signals
+        data["outputs"] = self.outputs
+        data["rules"] = self.rules
+        return common.dump_rule_file(data, self.file)
+
+    # -- components ---------------------------------------------------------------------
+    def _Engine(self, header: _Line, lines: list[_Line], notes: list[str]) -> None:
+        self.name = _identifier_from(header.value) or "imported"
+        for line in lines:
+            if line.key == "description":
+                self.description = line.value
+            else:
+                raise self.fail(line, f"'{line.key}' is not understood in Engine (expected description)")
+
+    def _variable_common(self, header: _Line, lines: list[_Line]) -> tuple[str, dict[str, _Line], list[_Line]]:
+        name = common.check_identifier(header.value, self.at(header), "variable name")
+        if name in self.inputs or name in self.outputs or name in self.signals:
+            raise self.fail(header, f"variable '{name}' is defined twice")
+        fields: dict[str, _Line] = {}
+        terms: list[_Line] = []
+        for line in lines:
+            if line.key == "term":
+                terms.append(line)
+            else:
+                if line.key in fields:
+                    raise self.fail(line, f"'{line.key}' is given twice for '{name}'")
+                fields[line.key] = line
+        if "enabled" in fields and fields["enabled"].value != "true":
+            raise self.fail(fields["enabled"], f"variable '{name}' is disabled; a rule file has no disabled variables")
+        return name, fields, terms
+
+    def _range(self, line: _Line | None, header: _Line) -> tuple[float, float]:
+        if line is None:
+            raise self.fail(header, f"'{header.value}' has no range")
+        parts = line.value.split()
+        try:
+            lo, hi = (float(p) for p in parts)
+        except ValueError:
+            raise self.fail(line, f"expected 'range: min max', found {line.value!r}") from None
+        return lo, hi
+
+    def _InputVariable(self, header: _Line, lines: list[_Line], notes: list[str]) -> None:
+        name, fields, term_lines = self._variable_common(header, lines)
+        allowed = {"description", "enabled", "range", "lock-range"}
+        self._only(fields, allowed, "InputVariable")
+        lo, hi = self._range(fields.get("range"), header)
+        lock = fields.get("lock-range")
+        if not term_lines:
+            self.signals[name] = _described({}, fields)
+            return
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise self.fail(fields["range"], f"an input with terms needs a finite range with min < max, found {lo:g} {hi:g}")
+        if lock is not None and lock.value == "false":
+            raise self.fail(lock, "lock-range: false (membership read outside the range) has no counterpart; fuzzy-diag clips inputs to the range")
+        data: dict[str, Any] = _described({}, fields)
+        data["range"] = {"min": common._plain(lo), "max": common._plain(hi)}
+        period = _circular_period(notes)
+        if period is not None:
+            if not math.isclose(hi - lo, period):
+                raise self.fail(header, f"the circular note says period {period:g}, but the range spans {hi - lo:g}")
+            data["circular"] = {"period": common._plain(period)}
+        data["terms"] = {}
+        for line in term_lines:
+            label, shape, parameters = self._term_parts(line)
+            data["terms"][label] = self._membership(line, shape, parameters)
+        self.inputs[name] = data
+
+    def _OutputVariable(self, header: _Line, lines: list[_Line], notes: list[str]) -> None:
+        name, fields, term_lines = self._variable_common(header, lines)
+        self._only(fields, {"description", "enabled", "range", "lock-range", "aggregation", "defuzzifier", "default", "lock-previous"}, "OutputVariable")
+        lo, hi = self._range(fields.get("range"), header)
+        defuzzifier = fields.get("defuzzifier")
+        if defuzzifier is None:
+            raise self.fail(header, f"output '{name}' has no defuzzifier")
+        method, *args = defuzzifier.value.split()
+        data = _described({}, fields)
+        lock_range = fields.get("lock-range")
+        locked = lock_range is not None and lock_range.value == "true"
+        if method == "WeightedAverage":
+            self._ts_output(name, data, fields, args, term_lines, lo, hi, locked)
+        elif method in _DEFUZZIFIER.values():
+            self._mamdani_output(name, data, fields, method, args, term_lines, lo, hi, locked)
+        else:
+            raise self.fail(defuzzifier, f"defuzzifier '{method}' is not understood (fuzzy-diag has WeightedAverage, {', '.join(_DEFUZZIFIER.values())})")
+        data["on_no_rule_fired"] = self._no_rule_fired(fields)
+        self.outputs[name] = data
+
+    def _ts_output(self, name, data, fields, args, term_lines, lo, hi, locked) -> None:
+        if args and args[0] not in ("TakagiSugeno", "Automatic"):
+            raise self.fail(fields["defuzzifier"], f"WeightedAverage {args[0]} is not understood (only TakagiSugeno)")
+        aggregation = fields.get("aggregation")
+        if aggregation is not None and aggregation.value not in ("none", "UnboundedSum"):
+            raise self.fail(aggregation, f"aggregation {aggregation.value} of a weighted average would not sum the rules' degrees; "
+                            "fuzzy-diag computes sum(w c) / sum(w) (aggregation: none)")
+        self.output_kind[name] = "takagi_sugeno"
+        if locked:
+            if not (math.isfinite(lo) and math.isfinite(hi)):
+                raise self.fail(fields["lock-range"], "lock-range: true needs a finite range")
+            data["range"] = {"min": common._plain(lo), "max": common._plain(hi)}
+        terms: dict[str, Any] = {}
+        for line in term_lines:
+            label, shape, parameters = self._term_parts(line)
+            if shape == "Constant":
+                terms[label] = self._constant(line, label, name, parameters)
+            elif shape == "Function":
+                terms[label] = function_to_expression(parameters, self.at(line))
+            else:
+                raise self.fail(line, f"a Takagi-Sugeno output term must be Constant or Function, found {shape}")
+        self.ts_terms[name] = terms
+
+    def _constant(self, line: _Line, label: str, output: str, parameters: str) -> Any:
+        value = self._numbers(line, parameters, 1)[0]
+        # A term named like a constant (L3, neg_L3) becomes that constant, for readability.
+        if label.startswith("neg_") and self.constants.get(label[4:]) == -value:
+            return f"-{label[4:]}"
+        taken = set(self.inputs) | set(self.outputs) | set(self.signals) | {output}
+        if not label.startswith(("c_", "neg_")) and label not in taken and label not in ("sgn", "side", "abs", "min", "max"):
+            if self.constants.setdefault(label, value) == value:
+                return label
+        return common._plain(value)
+
+    def _mamdani_output(self, name, data, fields, method, args, term_lines, lo, hi, locked) -> None:
+        self.output_kind[name] = "mamdani"
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise self.fail(fields["range"], "a Mamdani output needs a finite range (its universe)")
+        aggregation = fields.get("aggregation")
+        aggregations = {v: k for k, v in _AGGREGATION.items()}
+        if aggregation is None or aggregation.value not in aggregations:
+            raise self.fail(aggregation or fields["defuzzifier"], f"aggregation must be {' or '.join(aggregations)} for a Mamdani output")
+        self._set_operator("aggregation", aggregations[aggregation.value], aggregation)
+        if locked:
+            raise self.fail(fields["lock-range"], "lock-range: true on a Mamdani output: its value is already inside the range")
+        cells = 1000  # fuzzylite's default resolution
+        if args:
+            if len(args) != 1 or not args[0].isdigit() or int(args[0]) < 2:
+                raise self.fail(fields["defuzzifier"], f"expected '{method} RESOLUTION', found {fields['defuzzifier'].value!r}")
+            cells = int(args[0])
+        data["range"] = {"min": common._plain(lo), "max": common._plain(hi)}
+        data["terms"] = {}
+        for line in term_lines:
+            label, shape, parameters = self._term_parts(line)
+            data["terms"][label] = self._membership(line, shape, parameters)
+        methods = {v: k for k, v in _DEFUZZIFIER.items()}
+        data["defuzzifier"] = {"method": methods[method], "resolution": cells + 1}
+
+    def _no_rule_fired(self, fields: dict[str, _Line]) -> dict[str, Any]:
+        default = fields.get("default")
+        value = math.nan if default is None else self._numbers(default, default.value, 1)[0]
+        hold = fields.get("lock-previous")
+        if hold is not None and hold.value == "true":
+            return {"action": "hold", "value": common._plain(0.0 if math.isnan(value) else value)}
+        if math.isnan(value):
+            return {"action": "error"}
+        return {"action": "default", "value": common._plain(value)}
+
+    def _RuleBlock(self, header: _Line, lines: list[_Line], notes: list[str]) -> None:
+        fields = {line.key: line for line in lines if line.key != "rule"}
+        self._only(fields, {"description", "enabled", "conjunction", "disjunction", "implication", "activation"}, "RuleBlock")
+        if "enabled" in fields and fields["enabled"].value != "true":
+            raise self.fail(fields["enabled"], "a disabled rule block has no counterpart")
+        activation = fields.get("activation")
+        if activation is not None and activation.value not in ("General", "none"):
+            raise self.fail(activation, f"activation {activation.value} has no counterpart (fuzzy-diag fires every rule: General)")
+        for key, choices, option in (("conjunction", _AND, "and"), ("disjunction", _OR, "or"), ("implication", _IMPLICATION, "implication")):
+            line = fields.get(key)
+            if line is None or line.value == "none":
+                continue
+            reverse = {v: k for k, v in choices.items()}
+            if line.value not in reverse:
+                raise self.fail(line, f"{key} {line.value} has no counterpart (fuzzy-diag has {', '.join(reverse)})")
+            self._set_operator(option, reverse[line.value], line)
+        for line in lines:  # after the operators: splitting an OR depends on them
+            if line.key == "rule":
+                self.rules.extend(self._rule(line))
+
+    def _set_operator(self, option: str, value: str, line: _Line) -> None:
+        self.operators = self.operators or {}
+        if self.operators.setdefault(option, value) != value:
+            raise self.fail(line, f"{option} {value} differs from {self.operators[option]} used before; a rule file has one set of operators")
+
+    # -- rules --------------------------------------------------------------------------
+    def _rule(self, line: _Line) -> list[dict[str, Any]]:
+        match = re.fullmatch(r"if\s+(?P<if>.+?)\s+then\s+(?P<then>.+?)(?:\s+with\s+(?P<w>\S+))?", line.value)
+        if not match:
+            raise self.fail(line, f"expected 'if ... then ... [with w]', found {line.value!r}")
+        antecedents = self._antecedent(line, match["if"])
+        consequents = self._consequent(line, match["then"])
+        weight = 1.0 if match["w"] is None else self._numbers(line, match["w"], 1)[0]
+        rules = []
+        for antecedent in antecedents:
+            rule: dict[str, Any] = {"if": antecedent, "then": consequents}
+            if weight != 1.0:
+                rule["weight"] = common._plain(weight)
+            rules.append(rule)
+        return rules
+
+    def _antecedent(self, line: _Line, text: str) -> list[dict[str, Any]]:
+        """Conjunctions of clauses; a parenthesised OR over one input is a label list.
+
+        A top-level OR across inputs is split into one rule per side only for Mamdani
+        with max aggregation and max OR, where that is exact; otherwise it is refused.
+        """
+        tokens = re.findall(r"\(|\)|[^\s()]+", text)
+        parser = _RuleParser(tokens, line, self)
+        tree = parser.expression()
+        if parser.position != len(tokens):
+            raise self.fail(line, f"unexpected {tokens[parser.position]!r} in the antecedent")
+        return self._conjunctions(line, tree)
+
+    def _conjunctions(self, line: _Line, tree) -> list[dict[str, Any]]:
+        kind = tree[0]
+        if kind == "or":
+            clause = _same_input_or(tree)
+            if clause is not None:
+                return [{clause[0]: clause[1]}]
+            return [c for side in tree[1:] for c in self._split_or(line, side)]
+        if kind == "is":
+            return [{tree[1]: tree[2]}]
+        result = [{}]
+        for part in tree[1:]:
+            options = self._conjunctions(line, part)
+            if len(options) != 1:
+                raise self.fail(line, "an OR across different inputs inside an AND has no counterpart in a rule file")
+            for variable, labels in options[0].items():
+                if variable in result[0]:
+                    raise self.fail(line, f"'{variable}' appears twice in one rule")
+                result[0][variable] = labels
+        return result
+
+    def _split_or(self, line: _Line, side) -> list[dict[str, Any]]:
+        ops = self.operators or {}
+        if any(k != "mamdani" for k in self.output_kind.values()) or ops.get("aggregation", "max") != "max" or ops.get("or", "max") != "max":
+            raise self.fail(line, "an OR across different inputs has no counterpart here: splitting it into rules is exact only for "
+                            "Mamdani with max aggregation and max OR (declare the RuleBlock after the outputs)")
+        return self._conjunctions(line, side)
+
+    def _consequent(self, line: _Line, text: str) -> dict[str, Any]:
+        result: dict[str, Any] = {}
+        for part in re.split(r"\s+and\s+", text):
+            words = part.split()
+            if len(words) != 3 or words[1] != "is":
+                raise self.fail(line, f"expected 'OUTPUT is TERM' in the consequent, found {part!r} (hedges are not understood)")
+            output, _, term = words
+            if output not in self.outputs:
+                raise self.fail(line, f"unknown output '{output}' (outputs must be declared before the rule block)")
+            if self.output_kind[output] == "takagi_sugeno":
+                if term not in self.ts_terms[output]:
+                    raise self.fail(line, f"'{term}' is not a term of output '{output}'")
+                result[output] = self.ts_terms[output][term]
+            else:
+                if term not in self.outputs[output]["terms"]:
+                    raise self.fail(line, f"'{term}' is not a term of output '{output}'")
+                result[output] = term
+        return result
+
+    # -- terms --------------------------------------------------------------------------
+    def _term_parts(self, line: _Line) -> tuple[str, str, str]:
+        parts = line.value.split(maxsplit=2)
+        if len(parts) < 2:
+            raise self.fail(line, f"expected 'term: NAME Shape parameters', found {line.value!r}")
+        label = common.check_identifier(parts[0], self.at(line), "term name")
+        shape = parts[1]
+        if shape not in _TERM_SHAPES:
+            raise self.fail(line, f"term shape '{shape}' has no counterpart in fuzzy-diag (understood: {', '.join(_TERM_SHAPES)})")
+        return label, shape, parts[2] if len(parts) > 2 else ""
+
+    def _numbers(self, line: _Line, text: str, count: int, *, height: bool = False) -> list[float]:
+        words = text.split()
+        if height and len(words) == count + 1:
+            if float(words[-1]) != 1.0:
+                raise self.fail(line, f"a term height of {words[-1]} has no counterpart (fuzzy-diag terms peak at 1)")
+            words = words[:-1]
+        try:
+            values = [float(w) for w in words]
+        except ValueError:
+            raise self.fail(line, f"expected {count} number(s), found {text!r}") from None
+        if len(values) != count:
+            raise self.fail(line, f"expected {count} number(s), found {len(values)} in {text!r}")
+        return values
+
+    def _membership(self, line: _Line, shape: str, parameters: str) -> dict[str, Any]:
+        """A fuzzy-diag term for an FLL membership function (exactly the same function)."""
+        counts = {"Triangle": 3, "Trapezoid": 4, "Ramp": 2, "Gaussian": 2, "Constant": 1}
+        if shape not in counts:
+            raise self.fail(line, f"a {shape} term cannot be an input or Mamdani output term")
+        v = self._numbers(line, parameters, counts[shape], height=shape != "Constant")
+        term = _term_from_fll(shape, v)
+        if term is None:
+            raise self.fail(line, f"{shape} {parameters} has no fuzzy-diag counterpart (unordered or undefined parameters)")
+        return term
+
+    def _only(self, fields: dict[str, _Line], allowed: set[str], component: str) -> None:
+        for key, line in fields.items():
+            if key not in allowed:
+                raise self.fail(line, f"'{key}' is not understood in {component} (expected {', '.join(sorted(allowed))})")
+
+
+def _term_from_fll(shape: str, v: list[float]) -> dict[str, Any] | None:
+    inf = math.inf
+    if shape == "Constant":
+        return {"shape": "constant", "level": common._plain(v[0])} if 0 <= v[0] <= 1 else None
+    if shape == "Gaussian":
+        return {"shape": "gaussian", "mean": common._plain(v[0]), "sigma": common._plain(v[1])} if v[1] > 0 and math.isfinite(v[0]) else None
+    if shape == "Ramp":
+        s, e = v
+        if not (math.isfinite(s) and math.isfinite(e)) or s == e:
+            return None
+        return _shape("right_shoulder", s, e) if s < e else _shape("left_shoulder", e, s)
+    if shape == "Triangle":
+        a, b, c = v
+        if not a <= b <= c:
+            return None
+        if a == -inf and c == inf:
+            return {"shape": "constant", "level": 1}
+        if a == -inf:
+            return _shape("left_shoulder", b, c)
+        if c == inf:
+            return _shape("right_shoulder", a, b)
+        if a == b == c:
+            return {"shape": "singleton", "at": common._plain(a)}
+        return _shape("triangle", a, b, c)
+    a, b, c, d = v
+    if not a <= b <= c <= d or b == inf or c == -inf:
+        return None
+    if a == -inf and d == inf:
+        return {"shape": "constant", "level": 1}
+    if a == -inf:
+        return _shape("left_shoulder", c, d)
+    if d == inf:
+        return _shape("right_shoulder", a, b)
+    return _shape("trapezoid", a, b, c, d)
+
+
+def _shape(shape: str, *values: float) -> dict[str, Any] | None:
+    if not all(math.isfinite(x) for x in values):
+        return None
+    names = {"triangle": "abc", "trapezoid": "abcd", "left_shoulder": "ab", "right_shoulder": "ab"}[shape]
+    return {"shape": shape, **{n: common._plain(x) for n, x in zip(names, values)}}
+
+
+def _described(data: dict[str, Any], fields: dict[str, _Line]) -> dict[str, Any]:
+    if "description" in fields and fields["description"].value:
+        data["description"] = fields["description"].value
+    return data
+
+
+def _identifier_from(text: str) -> str:
+    name = re.sub(r"\W+", "_", text.strip()).strip("_")
+    return name if name and not name[0].isdigit() else (f"_{name}" if name else "")
+
+
+def _circular_period(notes: list[str]) -> float | None:
+    for note in notes:
+        match = re.match(r"circular period (\S+?):?(\s|$)", note)
+        if match:
+            return float(match[1])
+    return None
+
+
+def _same_input_or(tree) -> tuple[str, list[str]] | None:
+    """``(x is A or x is B)`` → ("x", ["A", "B"]), else None."""
+    leaves = []
+
+    def walk(node) -> bool:
+        if node[0] == "is":
+            leaves.append(node)
+            return True
+        return node[0] == "or" and all(walk(n) for n in node[1:])
+
+    if not walk(tree) or len({leaf[1] for leaf in leaves}) != 1:
+        return None
+    labels = [leaf[2] for leaf in leaves]
+    return leaves[0][1], labels if len(labels) > 1 else labels[0]
+
+
+class _RuleParser:
+    """Antecedent grammar: or-expr := and-expr ('or' and-expr)*; and-expr := atom ('and' atom)*;
+    atom := '(' or-expr ')' | VARIABLE 'is' TERM. Hedges (very, not, ...) are refused."""
+
+    def __init__(self, tokens: list[str], line: _Line, importer: _Importer):
+        self.tokens, self.line, self.importer = tokens, line, importer
+        self.position = 0
+
+    def peek(self) -> str | None:
+        return self.tokens[self.position] if self.position < len(self.tokens) else None
+
+    def take(self) -> str:
+        token = self.peek()
+        if token is None:
+            raise self.importer.fail(self.line, "the antecedent ends early")
+        self.position += 1
+        return token
+
+    def expression(self):
+        parts = [self.conjunction()]
+        while self.peek() == "or":
+            self.take()
+            parts.append(self.conjunction())
+        return parts[0] if len(parts) == 1 else ("or", *parts)
+
+    def conjunction(self):
+        parts = [self.atom()]
+        while self.peek() == "and":
+            self.take()
+            parts.append(self.atom())
+        return parts[0] if len(parts) == 1 else ("and", *parts)
+
+    def atom(self):
+        token = self.take()
+        if token == "(":
+            inner = self.expression()
+            if self.take() != ")":
+                raise self.importer.fail(self.line, "a '(' is not closed")
+            return inner
+        variable, word, term = token, self.take(), self.take()
+        if word != "is":
+            raise self.importer.fail(self.line, f"expected '{variable} is TERM', found '{variable} {word}'")
+        inputs = self.importer.inputs
+        if variable not in inputs:
+            raise self.importer.fail(self.line, f"unknown input '{variable}' (or an input without terms)")
+        if term not in inputs[variable]["terms"]:
+            hedge = f" (hedges such as '{term}' are not understood)" if term in ("not", "very", "somewhat", "seldom", "extremely", "any") else ""
+            raise self.importer.fail(self.line, f"'{term}' is not a term of '{variable}'{hedge}")
+        return ("is", variable, term)
+
+
+# -- fuzzylite Function formulas back to consequent expressions ---------------------------
+_FORMULA_TOKEN = re.compile(r"\s*(?:(?P<number>\d+\.?\d*|\.\d+)|(?P<name>[A-Za-z_][A-Za-z_0-9]*)|(?P<op>[-+*/(),~]))")
+
+
+def function_to_expression(formula_text: str, where: Location) -> str:
+    """A fuzzy-diag consequent for a fuzzylite Function formula, or a located refusal."""
+    from ..expressions import parse
+
+    tokens, pos = [], 0
+    text = formula_text.strip()
+    while pos < len(text):
+        match = _FORMULA_TOKEN.match(text, pos)
+        if not match or match.end() == pos:
+            raise SpecError.at(where, f"Function {formula_text!r}: {text[pos:].strip()[:1]!r} is not understood")
+        kind = match.lastgroup or ""
+        tokens.append((kind, match[kind]))
+        pos = match.end()
+    node = _FormulaParser(tokens, formula_text, where).parse()
+    expression = _from_fuzzylite(node, formula_text, where).text()
+    parse(expression)  # our own parser must accept what we write
+    return expression
+
+
+class _FormulaParser:
+    def __init__(self, tokens, text: str, where: Location):
+        self.tokens, self.text, self.where, self.i = tokens, text, where, 0
+
+    def error(self, message: str) -> SpecError:
+        return SpecError.at(self.where, f"Function {self.text!r}: {message}")
+
+    def peek(self):
+        return self.tokens[self.i] if self.i < len(self.tokens) else (None, None)
+
+    def take(self, value: str | None = None):
+        token = self.peek()
+        if token[0] is None or (value is not None and token[1] != value):
+            raise self.error(f"expected {value or 'more'}")
+        self.i += 1
+        return token
+
+    def parse(self) -> Node:
+        node = self.sum()
+        if self.i != len(self.tokens):
+            raise self.error(f"unexpected {self.peek()[1]!r}")
+        return node
+
+    def sum(self) -> Node:
+        node = self.product()
+        while self.peek()[1] in ("+", "-"):
+            op = self.take()[1]
+            node = Binary(op, node, self.product())
+        return node
+
+    def product(self) -> Node:
+        node = self.unary()
+        while self.peek()[1] in ("*", "/"):
+            op = self.take()[1]
+            node = Binary(op, node, self.unary())
+        return node
+
+    def unary(self) -> Node:
+        if self.peek()[1] == "~":
+            self.take()
+            return Unary("-", self.unary())
+        return self.atom()
+
+    def atom(self) -> Node:
+        kind, value = self.take()
+        if kind == "number":
+            return Number(float(value))
+        if value == "(":
+            node = self.sum()
+            self.take(")")
+            return node
+        if kind == "name":
+            if self.peek()[1] == "(":
+                self.take("(")
+                args = [self.sum()]
+                while self.peek()[1] == ",":
+                    self.take()
+                    args.append(self.sum())
+                self.take(")")
+                return Call(value, tuple(args))
+            return Name(value)
+        raise self.error(f"unexpected {value!r}")
+
+
+def _from_fuzzylite(node: Node, text: str, where: Location) -> Node:
+    """Map fuzzylite's functions to ours: the sgn/side forms we write, abs, min, max."""
+    if isinstance(node, Binary):
+        sign = _sign_form(node)
+        if sign is not None:
+            return Call(sign[0], (_from_fuzzylite(sign[1], text, where),))
+        return Binary(node.op, _from_fuzzylite(node.left, text, where), _from_fuzzylite(node.right, text, where))
+    if isinstance(node, Unary):
+        return Unary(node.op, _from_fuzzylite(node.operand, text, where))
+    if isinstance(node, Call):
+        function = "abs" if node.function == "fabs" else node.function
+        if function not in ("abs", "min", "max"):
+            raise SpecError.at(where, f"Function {text!r}: '{node.function}' has no counterpart in fuzzy-diag consequents "
+                               "(+ - * /, abs, min, max, and sgn/side written as gt/lt/ge)")
+        return Call(function, tuple(_from_fuzzylite(a, text, where) for a in node.arguments))
+    if isinstance(node, Name) and node.name == "x":
+        raise SpecError.at(where, f"Function {text!r}: 'x' (the Function's own argument) has no counterpart in a consequent")
+    return node
+
+
+def _sign_form(node: Binary) -> tuple[str, Node] | None:
+    """``gt(e, 0) - lt(e, 0)`` → ("sgn", e); ``2 * ge(e, 0) - 1`` → ("side", e)."""
+    zero = Number(0.0)
+    left, right = node.left, node.right
+    if node.op != "-":
+        return None
+    if (isinstance(left, Call) and isinstance(right, Call) and left.function == "gt" and right.function == "lt"
+            and len(left.arguments) == 2 and left.arguments == right.arguments and left.arguments[1] == zero):
+        return "sgn", left.arguments[0]
+    if (isinstance(left, Binary) and left.op == "*" and left.left == Number(2.0) and isinstance(left.right, Call)
+            and left.right.function == "ge" and len(left.right.arguments) == 2 and left.right.arguments[1] == zero
+            and right == Number(1.0)):
+        return "side", left.right.arguments[0]
+    return None
