@@ -33,17 +33,20 @@ def membership_figure(fis: FuzzySystem) -> plt.Figure:
     fig, axes = plt.subplots(rows, columns, figsize=(6.4 * columns, 2.6 * rows), squeeze=False)
     for ax, (name, spec) in zip(axes.flat, panels):
         lo, hi = spec.range.min, spec.range.max
-        x = np.linspace(lo, hi, _SAMPLES)
-        for label, mu in fis.memberships(name, x).items():
+        last_change = _last_change(fis, name, lo, hi)
+        shown_hi = hi if last_change is None or lo + 1.25 * (last_change - lo) > lo + 0.6 * (hi - lo) else lo + 1.25 * (last_change - lo)
+        x = np.linspace(lo, shown_hi, _SAMPLES)
+        curves = fis.memberships(name, x)
+        for label, mu in curves.items():
             (line,) = ax.plot(x, mu, linewidth=1.6)
-            peak = float(x[mu >= mu.max() - 1e-9].mean())  # middle of the plateau
-            ax.annotate(label, (peak, min(float(mu.max()), 1.0)), textcoords="offset points", xytext=(0, 3),
-                        ha="center", fontsize=8, color=line.get_color())
+            ax.annotate(label, (_label_position(x, mu), min(float(mu.max()), 1.0)), textcoords="offset points",
+                        xytext=(0, 3), ha="center", fontsize=8, color=line.get_color())
         kind = "output" if name in fis.output_names else "input"
-        ax.set_title(f"{kind} {name}" + (" (circular)" if getattr(spec, "circular", None) else ""), fontsize=10)
+        flat = f", flat beyond {last_change:.3g}" if shown_hi < hi else ""
+        ax.set_title(f"{kind} {name}" + (" (circular)" if getattr(spec, "circular", None) else "") + flat, fontsize=10)
         ax.set_xlabel(_axis_label(name, spec.unit))
         ax.set_ylabel("μ")
-        ax.set_xlim(lo, hi)
+        ax.set_xlim(lo, shown_hi)
         ax.set_ylim(-0.02, 1.12)
         ax.grid(alpha=0.3)
     for ax in list(axes.flat)[len(panels):]:
@@ -51,6 +54,24 @@ def membership_figure(fis: FuzzySystem) -> plt.Figure:
     fig.suptitle(f"{fis.name}: membership functions", fontsize=11)
     fig.tight_layout()
     return fig
+
+
+def _label_position(x: np.ndarray, mu: np.ndarray) -> float:
+    """Middle of the widest stretch where the term is at its maximum."""
+    at_max = np.flatnonzero(mu >= mu.max() - 1e-9)
+    runs = np.split(at_max, np.flatnonzero(np.diff(at_max) > 1) + 1)
+    widest = max(runs, key=len)
+    return float(x[widest].mean())
+
+
+def _last_change(fis: FuzzySystem, name: str, lo: float, hi: float) -> float | None:
+    """Where the last term stops changing (None if none changes): a 0–5 m input whose
+    terms all sit below 0.4 m is drawn up to a little beyond that, not as slivers."""
+    x = np.linspace(lo, hi, 20001)
+    changing = np.zeros(x.size - 1, dtype=bool)
+    for mu in fis.memberships(name, x).values():
+        changing |= np.abs(np.diff(mu)) > 1e-12
+    return float(x[np.flatnonzero(changing)[-1] + 1]) if changing.any() else None
 
 
 def surface_grid(
@@ -73,15 +94,23 @@ def _span(fis: FuzzySystem, name: str, n: int) -> np.ndarray:
 def surface_figure(
     fis: FuzzySystem, x: str, y: str, output: str, fixed: Mapping[str, float], title: str | None = None
 ) -> plt.Figure:
+    """The surface in 3-D (like gensurf) beside a filled contour map that is easier to read."""
     gx, gy, z = surface_grid(fis, x, y, output, fixed)
-    fig = plt.figure(figsize=(7.5, 5.6))
-    ax = fig.add_subplot(1, 1, 1, projection="3d")
-    ax.plot_surface(gx, gy, z, cmap="viridis", linewidth=0, antialiased=True)
-    ax.set_xlabel(_axis_label(x, fis.input_spec(x).unit))
-    ax.set_ylabel(_axis_label(y, fis.input_spec(y).unit))
-    ax.set_zlabel(_axis_label(output, fis.output_spec(output).unit))
+    fig = plt.figure(figsize=(12.5, 5.2))
+    ax3d = fig.add_subplot(1, 2, 1, projection="3d")
+    ax3d.plot_surface(gx, gy, z, cmap="viridis", linewidth=0, antialiased=True)
+    ax3d.set_xlabel(_axis_label(x, fis.input_spec(x).unit))
+    ax3d.set_ylabel(_axis_label(y, fis.input_spec(y).unit))
+    ax3d.set_zlabel(_axis_label(output, fis.output_spec(output).unit))
+    ax3d.view_init(elev=28, azim=-130)
+    ax2d = fig.add_subplot(1, 2, 2)
+    filled = ax2d.contourf(gx, gy, z, levels=21, cmap="viridis")
+    ax2d.contour(gx, gy, z, levels=11, colors="k", linewidths=0.4, alpha=0.6)
+    fig.colorbar(filled, ax=ax2d, label=_axis_label(output, fis.output_spec(output).unit))
+    ax2d.set_xlabel(_axis_label(x, fis.input_spec(x).unit))
+    ax2d.set_ylabel(_axis_label(y, fis.input_spec(y).unit))
     held = ", ".join(f"{k}={v:g}" for k, v in fixed.items())
-    ax.set_title((title or f"{fis.name}: {output}") + (f"\n({held})" if held else ""), fontsize=10)
+    fig.suptitle((title or f"{fis.name}: {output}") + (f"\n({held})" if held else ""), fontsize=10)
     fig.tight_layout()
     return fig
 

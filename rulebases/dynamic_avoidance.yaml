@@ -271,3 +271,22 @@ tables:
         cells: {F: P2E, B: P3E, FL: P1E, L: P3E, BL: P3E, FR: P3E, R: P3E, BR: P3E}
       - when: {theta_obs: R}
         cells: {F: P3E, B: P3E, FL: P2E, L: N1E, BL: P3E, FR: P3E, R: P3E, BR: P3E}
+
+# Control surfaces for `fuzzy-diag plot surfaces` (Section 4.2.2): steering
+# perpendicular to the obstacle's velocity, traction cut for obstacles moving at the robot.
+surfaces:
+  - name: Table 5 steering over obstacle bearing and velocity direction
+    output: steering
+    x: theta_obs
+    y: theta_obs_v
+    fixed: {breached: 0.6, d_boundary: 1.0, theta_fault: 10.0, theta_boundary: 90.0}
+  - name: Table 7 traction over obstacle bearing and velocity direction
+    output: traction
+    x: theta_obs
+    y: theta_obs_v
+    fixed: {breached: 0.6, d_boundary: 1.0, theta_fault: 10.0, theta_boundary: 90.0}
+  - name: Table 6 steering near equipment over velocity direction and boundary distance
+    output: steering
+    x: theta_obs_v
+    y: d_boundary
+    fixed: {breached: 0.6, theta_obs: 0.0, theta_fault: 10.0, theta_boundary: 90.0}

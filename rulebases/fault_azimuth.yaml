@@ -163,3 +163,12 @@ rules:
     then: {theta_fault: TH_MR}
   - if: {I_SR: heard}
     then: {theta_fault: TH_SR}
+
+# Control surface for `fuzzy-diag plot surfaces`: the estimate between the F and L
+# microphones as their intensities vary (all others silent).
+surfaces:
+  - name: azimuth from the front and left microphones
+    output: theta_fault
+    x: I_F
+    y: I_L
+    fixed: {I_SL: 0, I_ML: 0, I_BL: 0, I_BBL: 0, I_BML: 0, I_BSL: 0, I_B: 0, I_BSR: 0, I_BMR: 0, I_BBR: 0, I_R: 0, I_BR: 0, I_MR: 0, I_SR: 0}

@@ -136,3 +136,23 @@ tables:
         cells: {Z: N4, SP: N3, SN: N3, MP: N2, MN: N2, HP: N1, HN: N1}
       - when: {d_boundary: VN, delta_theta: S}
         cells: {Z: N4, SP: N3, SN: N3, MP: N2, MN: N2, HP: N1, HN: N1}
+
+# Control surfaces for `fuzzy-diag plot surfaces` (compare with the paper's design
+# principles, Section 3.3.2): steering grows with the fault angle and is damped when
+# delta_theta is Large; traction falls near the boundary unless delta_theta is Large.
+surfaces:
+  - name: Table 1 steering over fault angle and delta_theta
+    output: steering
+    x: theta_fault
+    y: delta_theta
+    fixed: {d_boundary: 1.0}
+  - name: Table 2 traction over fault angle and boundary distance (fault on the nearest equipment)
+    output: traction
+    x: theta_fault
+    y: d_boundary
+    fixed: {delta_theta: 10.0}
+  - name: Table 2 traction over fault angle and boundary distance (fault elsewhere)
+    output: traction
+    x: theta_fault
+    y: d_boundary
+    fixed: {delta_theta: 120.0}

@@ -91,3 +91,17 @@ tables:
         cells: {Block: VeryHigh, NoBlock: High}
       - when: {breached: E, trend: Recede}
         cells: {Block: Med, NoBlock: Low}
+
+# Control surfaces for `fuzzy-diag plot surfaces` (Table 8): necessity over breached
+# level and block angle, for an approaching and for a receding obstacle.
+surfaces:
+  - name: necessity over breached level and block angle, approaching
+    output: necessity
+    x: block
+    y: breached
+    fixed: {trend: 180.0}
+  - name: necessity over breached level and block angle, receding
+    output: necessity
+    x: block
+    y: breached
+    fixed: {trend: 0.0}

@@ -183,3 +183,23 @@ tables:
         cells: {Z: N1E, SP: N1E, SN: N1E, MP: N1E, MN: N1E, HP: N1E, HN: N1E}
       - when: {d_boundary: VN, delta_theta: L}
         cells: {Z: P1E, SP: P2E, SN: P2E, MP: P3E, MN: P3E, HP: P4E, HN: P4E}
+
+# Control surfaces for `fuzzy-diag plot surfaces` (Section 4.1.2): steer away from the
+# obstacle, less the farther it is off-axis; nothing when Safe; traction lowest for an
+# obstacle dead ahead and an Emergency breach.
+surfaces:
+  - name: Tables 3 and E-level steering over obstacle bearing and breached level (far from equipment)
+    output: steering
+    x: theta_obs
+    y: breached
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, theta_fault: 10.0, theta_boundary: 90.0}
+  - name: Table 3 steering over obstacle bearing and boundary distance (equipment on the left)
+    output: steering
+    x: theta_obs
+    y: d_boundary
+    fixed: {breached: 0.6, delta_theta: 120.0, theta_fault: 10.0, theta_boundary: 90.0}
+  - name: Tables 4 and E-level traction over obstacle bearing and breached level
+    output: traction
+    x: theta_obs
+    y: breached
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, theta_fault: 10.0, theta_boundary: 90.0}

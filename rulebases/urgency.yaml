@@ -60,3 +60,10 @@ tables:
         cells: {Approach: Med, Recede: Low}
       - when: {breached: E}
         cells: {Approach: High, Recede: Med}
+
+# Control surface for `fuzzy-diag plot surfaces` (Table 9).
+surfaces:
+  - name: urgency over breached level and trend angle
+    output: urgency
+    x: trend
+    y: breached
