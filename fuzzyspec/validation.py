@@ -67,7 +67,7 @@ def data_path(data: Any, loc: tuple, *, names_key: bool = False) -> tuple[Hashab
 
 def _message(error: dict[str, Any], path: tuple, model: type[BaseModel], base: tuple) -> str:
     kind, loc = error["type"], tuple(error["loc"])
-    field = str(path[-1]) if path else "document"
+    field = _field_name(path)
     if kind == "extra_forbidden":
         allowed = _allowed_keys(model, base + loc[:-1])
         hint = did_you_mean(str(loc[-1]), allowed) if allowed else ""
@@ -87,6 +87,16 @@ def _message(error: dict[str, Any], path: tuple, model: type[BaseModel], base: t
     if kind.startswith(("float", "int", "bool", "string", "literal", "finite", "greater", "less", "dict", "list")):
         return f"{field}: {text[0].lower() + text[1:]} (got {error.get('input')!r})"
     return f"{field}: {text}" if not text.startswith(field) else text
+
+
+def _field_name(path: tuple) -> str:
+    """``('world', 'equipment_walls', 2)`` → ``'item 3 of equipment_walls'``."""
+    if not path:
+        return "document"
+    if isinstance(path[-1], int):
+        owner = next((str(p) for p in reversed(path) if not isinstance(p, int)), "the list")
+        return f"item {path[-1] + 1} of {owner}"
+    return str(path[-1])
 
 
 def _allowed_keys(model: type[BaseModel], loc: tuple) -> list[str]:

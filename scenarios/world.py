@@ -344,6 +344,7 @@ def build_world(spec: WorldFile, doc: Document, path: Path) -> World:
         _check_obstacle_clear_of_equipment(obstacle, equipment, spec.obstacles[obstacle.name], problem)
 
     start = (spec.robot.start.x, spec.robot.start.y, math.radians(spec.robot.start.heading_deg))
+    _check_start_in_cell(start, spec.world.width_m, spec.world.height_m, problem)
     if profile is not None:
         _check_start(profile, start, obstacles, equipment, problem)
 
@@ -415,6 +416,14 @@ def _check_obstacle_clear_of_equipment(obstacle, equipment, spec: ObstacleSpec, 
                 problem(where, f"obstacle '{obstacle.name}' (r {obstacle.radius:g} m at ({x:g}, {y:g})){when} "
                         f"reaches into the '{wall.name}' equipment wall by {-gap:.3f} m")
                 return
+
+
+def _check_start_in_cell(start, width: float, height: float, problem) -> None:
+    """The robot starts in the cell (its centre may sit on an edge: inspection points are
+    on the open bottom edge); a start outside would never meet the equipment at all."""
+    x, y, _ = start
+    if not (0.0 <= x <= width and 0.0 <= y <= height):
+        problem(("robot", "start"), f"the start ({x:g}, {y:g}) is outside the {width:g} × {height:g} m cell")
 
 
 def _check_start(profile, start, obstacles, equipment, problem) -> None:

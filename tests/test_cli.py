@@ -129,3 +129,53 @@ def test_plot_surfaces_from_the_file(rule_file, tmp_path):
 def test_unknown_builtin(rule_file):
     result = run("validate", "builtin:nope")
     assert result.exit_code == 1 and "no built-in rule file 'builtin:nope'" in result.output
+
+
+# -- simulate ----------------------------------------------------------------------------
+import json  # noqa: E402
+
+
+def test_simulate_builtin_navigation_arrives(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = run("simulate", "builtin:navigation", "--out", "nav", "-q")
+    assert result.exit_code == 0, result.output
+    metrics = json.loads((tmp_path / "nav" / "metrics.json").read_text())
+    assert metrics["outcome"] == "arrived"
+    assert metrics["final_fault_distance_m"] <= 0.30
+    assert metrics["min_equipment_clearance_m"] > 0.0
+    assert "arrived" in result.output and "front centre to fault" in result.output
+    assert {p.name for p in (tmp_path / "nav").iterdir()} >= {"metrics.json", "trajectory.csv", "trajectory.png", "speed.png", "steering.png"}
+
+
+def test_simulate_default_output_folder_is_fresh(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "runs" / "navigation").mkdir(parents=True)
+    keep = tmp_path / "runs" / "navigation" / "mine.txt"
+    keep.write_text("do not touch")
+    result = run("simulate", "builtin:navigation", "-q", "--set", "sim.time_limit_s=2")
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "runs" / "navigation-2" / "metrics.json").exists()
+    assert keep.read_text() == "do not touch"
+    assert json.loads((tmp_path / "runs" / "navigation-2" / "metrics.json").read_text())["outcome"] == "timeout"
+
+
+def test_simulate_bad_world_exits_1_with_its_line(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    from fuzzy_diag.scenarios import catalog
+
+    text = catalog.resolve("builtin:navigation").read_text().replace("width_m: 3.0", "width_m: -3.0")
+    (tmp_path / "bad.yaml").write_text(text)
+    result = run("simulate", "bad.yaml", "-q")
+    assert result.exit_code == 1
+    line = next(i for i, l in enumerate(text.splitlines(), 1) if "width_m: -3.0" in l)
+    assert f"bad.yaml:{line}:" in result.output and "Traceback" not in result.output
+    assert not (tmp_path / "runs").exists()
+
+
+def test_simulate_bad_override_and_unknown_builtin(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = run("simulate", "builtin:navigation", "-q", "--set", "robot.strat.x=1")
+    assert result.exit_code == 1 and "robot.strat.x" in result.output
+    result = run("simulate", "builtin:nowhere", "-q")
+    assert result.exit_code == 1 and "no built-in scenario 'nowhere'" in result.output
+    assert run("simulate", "builtin:navigation", "--set", "novalue").exit_code == 2

@@ -174,6 +174,12 @@ def test_several_problems_are_reported_together():
     assert len(problems(bad)) == 2
 
 
+def test_a_bad_list_item_is_named_by_its_position():
+    bad = GOOD.replace("terms: [N, Z, P]", "terms: [N, 3.5, P]")
+    (message,) = problems(bad)
+    assert message.startswith(f"steer.yaml:{line_of(bad, '[N, 3.5, P]')}:") and "item 2 of terms: input should be a valid string" in message
+
+
 def test_missing_required_key():
     bad = GOOD.replace("type: takagi_sugeno\n", "")
     (message,) = problems(bad)

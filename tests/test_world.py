@@ -104,6 +104,11 @@ def test_start_inside_an_obstacle(tmp_path):
     assert f"{path}:17:10:" in message and "starts inside obstacle 'pillar'" in message
 
 
+def test_start_outside_the_cell():
+    message = error_of(EXAMPLES / "navigation.yaml", ["robot.start.x=-5"])
+    assert "the start (-5, 0) is outside the 3 × 3 m cell" in message
+
+
 def test_several_problems_are_reported_together(tmp_path):
     text = BASE.replace("y: 3.0}", "y: 2.0}").replace("x: 1.5, y: 1.5}", "x: 0.1, y: 1.5}")
     message = error_of(write(tmp_path, text))
