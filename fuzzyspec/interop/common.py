@@ -47,11 +47,25 @@ class Refusals:
     def __init__(self, fis: FuzzySystem, target: str):
         self.fis, self.target = fis, target
         self.problems: list[Problem] = []
+        self._document = None
 
     def add(self, message: str, where: Location | None = None) -> None:
         problem = Problem(where or Location(self.fis.source), f"cannot export to {self.target}: {message}")
         if problem not in self.problems:
             self.problems.append(problem)
+
+    def at(self, *path: Any) -> Location:
+        """Where ``path`` (e.g. inputs → x → terms → A) stands in the rule file, if it is a file."""
+        from pathlib import Path
+
+        from ..source import read_document
+
+        if self._document is None and Path(self.fis.source).is_file():
+            try:
+                self._document = read_document(self.fis.source)
+            except SpecError:
+                pass
+        return self._document.location(path) if self._document is not None else Location(self.fis.source)
 
     def rule(self, rule: Rule, message: str) -> None:
         self.add(f"{rule.origin}: {message}", rule.location)
@@ -98,6 +112,15 @@ class ExportInput:
     terms: dict[str, Term] = field(default_factory=dict)
     pieces: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
+    def notes(self) -> list[str]:
+        """Annotations that let our importer restore the circular input exactly."""
+        if self.spec.circular is None:
+            return []
+        lo, hi = number(self.spec.range.min), number(self.spec.range.max)
+        notes = [f"circular period {number(self.spec.circular.period)}: wrap values into [{lo}, {hi}) before evaluating"]
+        notes += [f"wrapped {piece} = {label}" for label, names in self.pieces.items() for piece in names[1:]]
+        return notes
+
     def pieces_overlap(self, labels: Iterable[str]) -> bool:
         """Whether two pieces of these labels can both be non-zero at one point of the range."""
         names = [p for label in labels for p in self.pieces[label]]
@@ -120,7 +143,7 @@ def export_input(name: str, spec: InputSpec, refusals: Refusals) -> ExportInput:
         term = exportable_term(original)
         if term is None:
             refusals.add(f"input '{name}', term '{label}': {original.text()} has no counterpart in {refusals.target} "
-                         "(only triangle, trapezoid, shoulders, gaussian, singleton and constant do)")
+                         "(only triangle, trapezoid, shoulders, gaussian, singleton and constant do)", refusals.at("inputs", name, "terms", label))
             continue
         result.terms[label] = term
         result.pieces[label] = (label,)
@@ -232,3 +255,56 @@ def dump_rule_file(data: dict[str, Any], source: str) -> str:
 
     loads(text, f"{source} (as imported)")
     return text
+
+
+# -- import: restore a circular input ----------------------------------------------------
+def circular_period(notes: list[str]) -> float | None:
+    for note in notes:
+        match = re.match(r"circular period ([^\s:]+)", note)
+        if match:
+            return float(match[1])
+    return None
+
+
+def wrapped_pieces(notes: list[str]) -> dict[str, str]:
+    """{piece: label} from ``wrapped HP_wrap = HP`` annotations."""
+    return {m[1]: m[2] for m in (re.match(r"wrapped (\w+) = (\w+)$", n) for n in notes) if m}
+
+
+def restore_circular(data: dict[str, Any], name: str, period: float, pieces: dict[str, str], where: Location) -> None:
+    """Make input ``name`` circular again and fold its wrapped pieces back into their terms.
+
+    On a circular input the engine itself adds the shifted copies, so a piece kept as a
+    term of its own would count twice. Rules that differed only by piece (how FIS says
+    an OR) collapse back into one.
+    """
+    spec = data["inputs"][name]
+    spec["circular"] = {"period": _plain(period)}
+    terms = spec["terms"]
+    for piece, label in pieces.items():
+        if piece not in terms or label not in terms or not _is_shift(terms[piece], terms[label], period):
+            raise SpecError.at(where, f"'{piece}' is noted as the wrapped part of '{label}' of '{name}', but it is not '{label}' moved by one period")
+        del terms[piece]
+    seen: list[Any] = []
+    kept = []
+    for rule in data["rules"]:
+        labels = rule["if"].get(name)
+        if labels is None:
+            kept.append(rule)
+            seen.append(rule)
+            continue
+        listed = [labels] if isinstance(labels, str) else list(labels)
+        mapped = list(dict.fromkeys(pieces.get(l, l) for l in listed))
+        folded = {**rule, "if": {**rule["if"], name: mapped[0] if len(mapped) == 1 else mapped}}
+        if any(l in pieces for l in listed) and folded in seen:
+            continue  # the other half of a rule that FIS had to split
+        kept.append(folded)
+        seen.append(folded)
+    data["rules"] = kept
+
+
+def _is_shift(piece: dict[str, Any], term: dict[str, Any], period: float) -> bool:
+    if piece.get("shape") != term.get("shape") or piece.keys() != term.keys():
+        return False
+    offsets = {float(term[k]) - float(piece[k]) for k in term if k not in ("shape", "sigma", "level", "exponent")}
+    return len(offsets) == 1 and math.isclose(abs(offsets.pop()), period)

@@ -65,7 +65,7 @@ def export_fll(fis: FuzzySystem) -> str:
     refusals = Refusals(fis, "FLL")
     spec = fis.spec
     if spec.on_out_of_range == "error":
-        refusals.add("on_out_of_range: error has no counterpart (fuzzylite clips with lock-range or reads on); use clip")
+        refusals.add("on_out_of_range: error has no counterpart (fuzzylite clips with lock-range or reads on); use clip", refusals.at("on_out_of_range"))
     inputs = {name: common.export_input(name, s, refusals) for name, s in spec.inputs.items()}
     _check_function_variables(fis, refusals)
     outputs = {name: _OutputTerms(name) for name in fis.output_names}
@@ -113,9 +113,7 @@ def _input_block(exported: ExportInput) -> list[str]:
     lines = [f"InputVariable: {exported.name}"]
     if spec.description:
         lines.append(f"  description: {_one_line(spec.description)}")
-    if spec.circular is not None:
-        lines.append(f"  # {ANNOTATION} circular period {number(spec.circular.period)}: wrap values into "
-                     f"[{number(spec.range.min)}, {number(spec.range.max)}) before evaluating; LABEL{common.WRAP_SUFFIX} terms are the wrapped parts")
+    lines += [f"  # {ANNOTATION} {note}" for note in exported.notes()]
     lines += ["  enabled: true", f"  range: {number(spec.range.min)} {number(spec.range.max)}", "  lock-range: true"]
     lines += [f"  term: {label} {fll_term(term)}" for label, term in exported.terms.items()]
     return lines
@@ -180,7 +178,12 @@ def _rule_text(fis: FuzzySystem, k: int, inputs: dict[str, ExportInput], outputs
             value = consequent.constant_value
             term = outputs[output].name_for(f"Constant {number(value)}", _constant_name(fis, value))
         else:
-            term = outputs[output].name_for(f"Function {formula(consequent.node)}", "f")
+            try:
+                text = formula(consequent.node)
+            except ValueError as exc:
+                refusals.rule(rule, f"consequent '{consequent.text()}': {exc}")
+                return ""
+            term = outputs[output].name_for(f"Function {text}", "f")
         actions.append(f"{output} is {term}")
     weight = f" with {number(rule.weight)}" if rule.weight != 1.0 else ""
     return f"if {' and '.join(clauses)} then {' and '.join(actions)}{weight}"
@@ -200,7 +203,7 @@ def _output_block(fis: FuzzySystem, name: str, terms: _OutputTerms, refusals: Re
     if spec.description:
         lines.append(f"  description: {_one_line(spec.description)}")
     if spec.circular is not None:
-        refusals.add(f"output '{name}' is circular (a weighted circular mean); fuzzylite has no counterpart")
+        refusals.add(f"output '{name}' is circular (a weighted circular mean); fuzzylite has no counterpart", refusals.at("outputs", name, "circular"))
     lo, hi = (spec.range.min, spec.range.max) if spec.range else (-math.inf, math.inf)
     default = "nan" if policy.action == "error" else number(policy.fallback)
     if spec.range is not None and policy.action != "error" and not lo <= policy.fallback <= hi:
@@ -220,7 +223,7 @@ def _output_block(fis: FuzzySystem, name: str, terms: _OutputTerms, refusals: Re
         for label, term in (spec.terms or {}).items():
             exportable = common.exportable_term(term)
             if exportable is None:
-                refusals.add(f"output '{name}', term '{label}': {term.text()} has no counterpart in FLL")
+                refusals.add(f"output '{name}', term '{label}': {term.text()} has no counterpart in FLL", refusals.at("outputs", name, "terms", label))
             else:
                 lines.append(f"  term: {label} {fll_term(exportable)}")
     return lines
@@ -255,7 +258,13 @@ def formula(node: Node) -> str:
         return f"(gt({args[0]}, 0) - lt({args[0]}, 0))"
     if node.function == "side":
         return f"(2 * ge({args[0]}, 0) - 1)"
-    return f"{node.function}({', '.join(args)})"
+    if node.function == "wrap":  # the same operations as ours: (x + p/2) mod p - p/2
+        period = node.arguments[1] if len(node.arguments) > 1 else Number(360.0)
+        half = formula(Number(period.value / 2)) if isinstance(period, Number) else f"({formula(period)} / 2)"
+        return f"((({args[0]} + {half}) % {formula(period)}) - {half})"
+    if node.function in ("abs", "min", "max"):
+        return f"{node.function}({', '.join(args)})"
+    raise ValueError(f"'{node.function}()' has no fuzzylite counterpart")
 
 
 # == import ==============================================================================
@@ -311,6 +320,7 @@ class _Importer:
         self.operators: dict[str, str] | None = None
         self.rules: list[dict[str, Any]] = []
         self.out_of_range = "clip"
+        self.circular: dict[str, tuple[float, dict[str, str], Location]] = {}
 
     def at(self, line: _Line) -> Location:
         return Location(self.file, line.number)
@@ -346,6 +356,8 @@ class _Importer:
             data["signals"] = self.signals
         data["outputs"] = self.outputs
         data["rules"] = self.rules
+        for name, (period, pieces, where) in self.circular.items():
+            common.restore_circular(data, name, period, pieces, where)
         return common.dump_rule_file(data, self.file)
 
     # -- components ---------------------------------------------------------------------
@@ -399,11 +411,11 @@ class _Importer:
             raise self.fail(lock, "lock-range: false (membership read outside the range) has no counterpart; fuzzy-diag clips inputs to the range")
         data: dict[str, Any] = _described({}, fields)
         data["range"] = {"min": common._plain(lo), "max": common._plain(hi)}
-        period = _circular_period(notes)
+        period = common.circular_period(notes)
         if period is not None:
             if not math.isclose(hi - lo, period):
                 raise self.fail(header, f"the circular note says period {period:g}, but the range spans {hi - lo:g}")
-            data["circular"] = {"period": common._plain(period)}
+            self.circular[name] = (period, common.wrapped_pieces(notes), self.at(header))
         data["terms"] = {}
         for line in term_lines:
             label, shape, parameters = self._term_parts(line)
@@ -694,14 +706,6 @@ def _identifier_from(text: str) -> str:
     return name if name and not name[0].isdigit() else (f"_{name}" if name else "")
 
 
-def _circular_period(notes: list[str]) -> float | None:
-    for note in notes:
-        match = re.match(r"circular period (\S+?):?(\s|$)", note)
-        if match:
-            return float(match[1])
-    return None
-
-
 def _same_input_or(tree) -> tuple[str, list[str]] | None:
     """``(x is A or x is B)`` → ("x", ["A", "B"]), else None."""
     leaves = []
@@ -770,7 +774,7 @@ class _RuleParser:
 
 
 # -- fuzzylite Function formulas back to consequent expressions ---------------------------
-_FORMULA_TOKEN = re.compile(r"\s*(?:(?P<number>\d+\.?\d*|\.\d+)|(?P<name>[A-Za-z_][A-Za-z_0-9]*)|(?P<op>[-+*/(),~]))")
+_FORMULA_TOKEN = re.compile(r"\s*(?:(?P<number>\d+\.?\d*|\.\d+)|(?P<name>[A-Za-z_][A-Za-z_0-9]*)|(?P<op>[-+*/%(),~]))")
 
 
 def function_to_expression(formula_text: str, where: Location) -> str:
@@ -824,7 +828,7 @@ class _FormulaParser:
 
     def product(self) -> Node:
         node = self.unary()
-        while self.peek()[1] in ("*", "/"):
+        while self.peek()[1] in ("*", "/", "%"):
             op = self.take()[1]
             node = Binary(op, node, self.unary())
         return node
@@ -859,9 +863,11 @@ class _FormulaParser:
 def _from_fuzzylite(node: Node, text: str, where: Location) -> Node:
     """Map fuzzylite's functions to ours: the sgn/side forms we write, abs, min, max."""
     if isinstance(node, Binary):
-        sign = _sign_form(node)
+        sign = _sign_form(node) or _wrap_form(node)
         if sign is not None:
-            return Call(sign[0], (_from_fuzzylite(sign[1], text, where),))
+            return Call(sign[0], tuple(_from_fuzzylite(a, text, where) for a in sign[1:]))
+        if node.op == "%":
+            raise SpecError.at(where, f"Function {text!r}: '%' has no counterpart in fuzzy-diag consequents outside the wrap() form")
         return Binary(node.op, _from_fuzzylite(node.left, text, where), _from_fuzzylite(node.right, text, where))
     if isinstance(node, Unary):
         return Unary(node.op, _from_fuzzylite(node.operand, text, where))
@@ -889,4 +895,17 @@ def _sign_form(node: Binary) -> tuple[str, Node] | None:
             and left.right.function == "ge" and len(left.right.arguments) == 2 and left.right.arguments[1] == zero
             and right == Number(1.0)):
         return "side", left.right.arguments[0]
+    return None
+
+
+def _wrap_form(node: Binary) -> tuple[str, Node, Node] | None:
+    """``((e + h) % p) - h`` with h = p / 2 → ("wrap", e, p)."""
+    if node.op != "-" or not isinstance(node.left, Binary) or node.left.op != "%":
+        return None
+    shifted_, period, half = node.left.left, node.left.right, node.right
+    if not (isinstance(shifted_, Binary) and shifted_.op == "+" and shifted_.right == half):
+        return None
+    halves = isinstance(period, Number) and half == Number(period.value / 2)
+    if halves or half == Binary("/", period, Number(2.0)):
+        return "wrap", shifted_.left, period
     return None
