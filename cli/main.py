@@ -62,6 +62,20 @@ def resolve_rule_file(reference: str) -> Path:
     return path
 
 
+def resolve_any_file(reference: str) -> Path:
+    """A path, or ``builtin:NAME`` among the shipped rule files and then the scenarios."""
+    if not reference.startswith(rulebases.BUILTIN_PREFIX) or rulebases.resolve(reference).exists():
+        return resolve_rule_file(reference)
+    from fuzzy_diag.scenarios import catalog
+
+    try:
+        return catalog.resolve(reference)
+    except LookupError:
+        raise BadInput(
+            f"no built-in file '{reference}'; rule files: {', '.join(rulebases.names())}; scenarios: {', '.join(catalog.names())}"
+        ) from None
+
+
 def load_rule_file(reference: str) -> fuzzyspec.FuzzySystem:
     return fuzzyspec.load(resolve_rule_file(reference))
 
@@ -103,12 +117,13 @@ def _plots():
 # -- validate / eval -------------------------------------------------------------------
 @app.command()
 @friendly
-def validate(files: list[str] = typer.Argument(..., help="Rule files (paths or builtin:NAME).")) -> None:
-    """Check rule files; print one line per file, every problem as file:line:column."""
+def validate(files: list[str] = typer.Argument(..., help="Rule, hierarchy or scenario files (paths or builtin:NAME).")) -> None:
+    """Check rule files, controller hierarchies and scenario files: one line per file,
+    every problem as file:line:column."""
     problems: list[str] = []
     for reference in files:
         try:
-            summary = validate_one(resolve_rule_file(reference))
+            summary = validate_one(resolve_any_file(reference))
             typer.echo(f"ok  {reference}: {summary}")
         except SpecError as exc:
             problems.extend(str(p) for p in exc.problems)

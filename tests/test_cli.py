@@ -128,7 +128,18 @@ def test_plot_surfaces_from_the_file(rule_file, tmp_path):
 
 def test_unknown_builtin(rule_file):
     result = run("validate", "builtin:nope")
+    assert result.exit_code == 1 and "no built-in file 'builtin:nope'" in result.output
+    result = run("eval", "builtin:nope")
     assert result.exit_code == 1 and "no built-in rule file 'builtin:nope'" in result.output
+
+
+def test_validate_knows_every_kind_of_file():
+    result = run("validate", "builtin:navigation", "builtin:diagnostic_robot", "builtin:static_obstacle")
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    assert "takagi_sugeno 'navigation'" in lines[0]
+    assert "controller hierarchy 'diagnostic_robot'" in lines[1]
+    assert "scenario 'static_obstacle', 1 obstacles" in lines[2]
 
 
 # -- simulate ----------------------------------------------------------------------------
