@@ -67,6 +67,9 @@ class Refusals:
                 pass
         return self._document.location(path) if self._document is not None else Location(self.fis.source)
 
+    def add_at(self, path: tuple[Any, ...], message: str) -> None:
+        self.add(message, self.at(*path))
+
     def rule(self, rule: Rule, message: str) -> None:
         self.add(f"{rule.origin}: {message}", rule.location)
 
@@ -279,7 +282,9 @@ def restore_circular(data: dict[str, Any], name: str, period: float, pieces: dic
     an OR) collapse back into one.
     """
     spec = data["inputs"][name]
+    terms_last = spec.pop("terms")
     spec["circular"] = {"period": _plain(period)}
+    spec["terms"] = terms_last
     terms = spec["terms"]
     for piece, label in pieces.items():
         if piece not in terms or label not in terms or not _is_shift(terms[piece], terms[label], period):

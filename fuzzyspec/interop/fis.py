@@ -210,19 +210,19 @@ class _Output:
             lo, hi = self.spec.range.min, self.spec.range.max  # type: ignore[union-attr]
             midpoint_matches = policy.action == "default" and math.isclose(policy.fallback, 0.5 * (lo + hi))
             if not (self.fires_always or midpoint_matches):
-                self.refusals.add(f"{where}: when no rule fires MATLAB returns the middle of the range ({0.5 * (lo + hi):g}); "
+                self.refusals.add_at(("outputs", self.name), f"{where}: when no rule fires MATLAB returns the middle of the range ({0.5 * (lo + hi):g}); "
                                   f"the file says {policy.action}" + (f" {policy.fallback:g}" if policy.action == "default" else "")
                                   + ", and some points fire no rule")
             return lo, hi
         constants = self._constants()
         if self.spec.range is not None and (constants is None or not all(self.spec.range.min <= c <= self.spec.range.max for c in constants)):
-            self.refusals.add(f"{where}: MATLAB does not clip a Sugeno output to its range, and here the weighted average can leave it "
+            self.refusals.add_at(("outputs", self.name), f"{where}: MATLAB does not clip a Sugeno output to its range, and here the weighted average can leave it "
                               "(a consequent is an expression or lies outside the range)")
         span = (self.spec.range.min, self.spec.range.max) if self.spec.range else _span(constants or [0.0])
         if self.fires_always:
             return span
         if policy.action != "default":
-            self.refusals.add(f"{where}: on_no_rule_fired {policy.action} has no MATLAB counterpart (it returns the middle of the range), "
+            self.refusals.add_at(("outputs", self.name), f"{where}: on_no_rule_fired {policy.action} has no MATLAB counterpart (it returns the middle of the range), "
                               "and some points fire no rule")
             return span
         v = policy.fallback
@@ -282,6 +282,7 @@ def _rule_rows(fis: FuzzySystem, rule: Rule, inputs: dict[str, ExportInput], out
     if not rule.clauses:
         refusals.rule(rule, "a rule without conditions has no FIS form")
         return []
+    consequents = [output.index(rule) if name in rule.consequents else 0 for name, output in outputs.items()]
     choices: dict[str, list[int]] = {}
     for clause in rule.clauses:
         exported = inputs[clause.input]
@@ -295,9 +296,6 @@ def _rule_rows(fis: FuzzySystem, rule: Rule, inputs: dict[str, ExportInput], out
             return []
         names = list(exported.terms)
         choices[clause.input] = [names.index(p) + 1 for p in pieces]
-    consequents = []
-    for name, output in outputs.items():
-        consequents.append(output.index(rule) if name in rule.consequents else 0)
     if any(c is None for c in consequents):
         return []
     columns = [choices.get(name, [0]) for name in inputs]

@@ -1,0 +1,79 @@
+"""``fuzzy-diag export`` and ``fuzzy-diag import``: fuzzylite FLL and MATLAB FIS files.
+
+Registered on the main app by :func:`register`. A user's file is never overwritten
+without ``--force``; every refusal names the file and the place.
+"""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from fuzzyspec import interop
+
+
+class Format(str, Enum):
+    fll = "fll"
+    fis = "fis"
+
+
+def writable(path: Path, force: bool, bad_input: type[Exception]) -> Path:
+    """``path`` if it may be written: new, or ``--force`` given (and not a folder)."""
+    if path.is_dir():
+        raise bad_input(f"{path} is a folder, not a file")
+    if path.exists() and not force:
+        raise bad_input(f"{path} exists; not overwriting it (give --force to replace it)")
+    return path
+
+
+def read_text(path: Path, bad_input: type[Exception]) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise bad_input(f"{path}: no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise bad_input(f"{path}: cannot read it ({exc})") from None
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``export`` and ``import`` commands to ``app``."""
+    from fuzzy_diag.cli.main import BadInput, friendly, load_rule_file
+
+    @app.command("export")
+    @friendly
+    def export_command(
+        file: str = typer.Argument(..., help="Rule file (path or builtin:NAME)."),
+        to: Format = typer.Option(..., "--to", help="Target format: fll (fuzzylite) or fis (MATLAB)."),
+        out: Optional[Path] = typer.Option(None, "-o", "--out", help="Output file (default: print to standard output)."),
+        force: bool = typer.Option(False, "--force", help="Overwrite OUT if it exists."),
+    ) -> None:
+        """Write a rule file as fuzzylite FLL or MATLAB FIS; refuse, by rule, what the format cannot say."""
+        text = interop.export_text(load_rule_file(file), to.value)
+        if out is None:
+            typer.echo(text, nl=False)
+            return
+        writable(out, force, BadInput).write_text(text, encoding="utf-8")
+        typer.echo(f"wrote {out}", err=True)
+
+    @app.command("import")
+    @friendly
+    def import_command(
+        file: Path = typer.Argument(..., help="A .fll (fuzzylite) or .fis (MATLAB) file."),
+        out: Optional[Path] = typer.Option(None, "-o", "--out", help="Rule file to write (default: FILE with .yaml)."),
+        force: bool = typer.Option(False, "--force", help="Overwrite OUT if it exists."),
+    ) -> None:
+        """Read a fuzzylite FLL or MATLAB FIS file into a rule file (YAML)."""
+        try:
+            kind = interop.format_of(file)
+        except ValueError as exc:
+            raise BadInput(str(exc)) from None
+        target = out or file.with_suffix(".yaml")
+        if target.resolve() == file.resolve():
+            raise BadInput(f"{target} is the input file; choose another -o")
+        writable(target, force, BadInput)
+        text = interop.import_text(read_text(file, BadInput), kind, str(file))
+        target.write_text(text, encoding="utf-8")
+        typer.echo(f"wrote {target}")
