@@ -325,6 +325,9 @@ def simulate(
     typer.echo(f"wrote {folder}/ (metrics.json, trajectory.csv, PNG panels{', run.gif' if gif else ''})")
 
 
+from fuzzy_diag.cli.interop import register as register_interop; register_interop(app)  # noqa: E402,E702 export / import
+
+
 def main() -> None:  # pragma: no cover - console entry point
     app()
 
