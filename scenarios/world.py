@@ -146,6 +146,15 @@ class SimSpec(_Strict):
         return self
 
 
+class ExpectSpec(_Strict):
+    """Behaviour the paper describes, checked from the logged modes and priority (scenarios/reproduce.py)."""
+
+    never_leaves_navigation: bool | None = None
+    avoids_to: Literal["left", "right"] | None = None   # sign of the steering in the first avoidance
+    returns_to_navigation: bool | None = None            # avoidance, then navigation to the end
+    priority_sequence: list[str] | None = Field(default=None, min_length=1)  # avoided obstacles, in order
+
+
 class ReferenceSpec(_Strict):
     """Figures the paper reports for this scenario (compared, never used to steer)."""
 
@@ -154,6 +163,7 @@ class ReferenceSpec(_Strict):
     min_equipment_clearance_m: float | None = None
     final_fault_distance_m: float | None = None
     note: str | None = None
+    expect: ExpectSpec | None = None
 
 
 class WorldFile(_Strict):
@@ -348,6 +358,8 @@ def build_world(spec: WorldFile, doc: Document, path: Path) -> World:
     if profile is not None:
         _check_start(profile, start, obstacles, equipment, problem)
 
+    _check_named_obstacles(spec, problem)
+
     hierarchy = resolve_hierarchy(spec.controller.hierarchy, path.parent)
     if not hierarchy.is_file():
         problem(("controller", "hierarchy"), f"hierarchy file not found: {hierarchy}")
@@ -394,6 +406,21 @@ def _check_fault_on_equipment(fault, equipment, walls, problem) -> None:
         names = ", ".join(w.name for w in equipment)
         problem(("fault", "position"), f"the fault ({fault[0]:g}, {fault[1]:g}) is not on equipment: the nearest "
                 f"equipment wall, '{nearest}', is {gaps[nearest]:.3f} m away (equipment walls: {names})")
+
+
+def _check_named_obstacles(spec: WorldFile, problem) -> None:
+    """Obstacle names in ``reference`` (per-obstacle clearances, priority_sequence) must exist."""
+    if spec.reference is None:
+        return
+    known = list(spec.obstacles)
+    clearances = spec.reference.min_obstacle_clearance_m
+    named = [(("reference", "min_obstacle_clearance_m", n), n) for n in clearances] if isinstance(clearances, dict) else []
+    expect = spec.reference.expect
+    if expect is not None and expect.priority_sequence:
+        named += [(("reference", "expect", "priority_sequence", i), n) for i, n in enumerate(expect.priority_sequence)]
+    for where, name in named:
+        if name not in known:
+            problem(where, f"no obstacle named '{name}'{did_you_mean(name, known)}; obstacles: {', '.join(known) or 'none'}")
 
 
 def _sample_times(obstacle: Obstacle) -> list[float]:

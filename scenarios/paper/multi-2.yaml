@@ -1,0 +1,44 @@
+schema_version: 1
+name: multi-2
+description: >-
+  x
+seed: 1
+
+world:
+  width_m: 5.0
+  height_m: 5.0
+  equipment_walls: [left, top, right]
+  protection_margin_m: 0.3
+
+fault:
+  position: {x: 4.0, y: 5.0}
+  strength: 1.0
+
+sensing:
+  microphone_noise_rel: 0.0
+
+robot:
+  profile: robocar-1-10
+  start: {x: 2.0, y: 0.0, heading_deg: 90}
+
+obstacles:
+  pillar: {radius_m: 0.2, position: {x: 2.5, y: 2.0}}
+  cart:
+    radius_m: 0.15
+    position: {x: 4.6, y: 2.5}
+    motion: {velocity_mps: {x: -0.1, y: 0.0}, start_s: 0, stop_s: 40}
+
+controller:
+  hierarchy: builtin:diagnostic_robot
+
+sim:
+  step_s: 0.05
+  time_limit_s: 150
+  end: {arrive_radius_m: 0.30, stopped_speed_mps: 0.002, stopped_for_s: 1.0}
+
+reference:
+  source: Mu et al., Sensors 2025, 25(19), 6127, Section 6.4, Figure 36 (multi-objective scenario 2)
+  min_obstacle_clearance_m: {pillar: 0.065, cart: 0.111}
+  min_equipment_clearance_m: 0.097
+  final_fault_distance_m: 0.118
+  expect: {priority_sequence: [pillar, cart]}
