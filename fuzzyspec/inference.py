@@ -1,8 +1,11 @@
 """The compiled evaluator of one rule file: zero-order Takagi–Sugeno or Mamdani.
 
 Built once by :func:`fuzzyspec.load`; :meth:`FuzzySystem.evaluate` takes scalars
-(returns floats) or numpy arrays of one shape (returns arrays), and both give the same
-numbers because the scalar path is the batch path on 0-d arrays.
+(returns floats) or numpy arrays of one shape (returns arrays). Two fast paths do the
+work — :mod:`fuzzyspec.scalar_path` (plain floats) and :mod:`fuzzyspec.batch_path`
+(numpy, chunked) — and give the same bits for the same point. The straightforward
+numpy evaluator kept here (:meth:`FuzzySystem.evaluate_reference`, also behind
+:meth:`FuzzySystem.explain`) is the reference they are tested against.
 """
 
 from __future__ import annotations
@@ -13,15 +16,22 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from .batch_path import BatchPath
 from .defuzzifiers import DEFUZZIFIERS
 from .errors import EvaluationError, did_you_mean
+from .exact_centroid import ExactCentroid
 from .expressions import BoundExpression
+from .output_plans import MamdaniPlan, TakagiSugenoPlan
+from .rule_tables import build_rule_tables
 from .rules import Rule
+from .scalar_path import ScalarPath
 from .spec import InputSpec, OutputSpec, RuleFile
 from .terms import Term
 
 # Mamdani batches are aggregated in chunks so that (samples × universe) stays small.
 _MAMDANI_CHUNK_ELEMENTS = 2_000_000
+# Points on which an exact-centroid output is sampled for explain() and plots.
+_DISPLAY_RESOLUTION = 1001
 
 
 @dataclass(frozen=True)
@@ -158,6 +168,11 @@ class FuzzySystem:
         self._held: dict[str, float | None] = {o: None for o in self.output_names}
         self._universe = {o: self._grid(o) for o in self.output_names} if self.type == "mamdani" else {}
         self._mamdani_tables = {o: self._mamdani_table(o) for o in self._universe}
+        self._exact = {o: self._exact_centroid(o) for o in self._universe}
+        self._exact = {o: e for o, e in self._exact.items() if e is not None}
+        tables = build_rule_tables([len(i.terms) for i in self._inputs], self._clauses, self._weight_list)
+        self._scalar_path = ScalarPath(self, tables)
+        self._batch_path = BatchPath(self, tables)
 
     def __repr__(self) -> str:
         return f"FuzzySystem({self.name!r}, {self.type}, {len(self.rules)} rules, from {self.source})"
@@ -166,13 +181,36 @@ class FuzzySystem:
     def evaluate(self, values: Mapping[str, float | np.ndarray]) -> dict[str, float | np.ndarray]:
         """Crisp outputs for crisp inputs (and signals): floats for scalars, arrays for arrays."""
         if all(isinstance(v, (float, int)) or np.ndim(v) == 0 for v in values.values()):
-            return self._evaluate_point(values)
+            return self._scalar_path(values)
+        x, _ = self._read(values)
+        out = self._batch_path(x)
+        return {o: self._no_rule_fired(o, v, ~np.isnan(v), x) for o, v in out.items()}
+
+    def evaluate_reference(self, values: Mapping[str, float | np.ndarray]) -> dict[str, float | np.ndarray]:
+        """The same numbers as :meth:`evaluate` by the plain, rule-by-rule numpy route.
+
+        Slow; kept as the yardstick for the fast paths (tests) and for :meth:`explain`.
+        """
         x, scalar = self._read(values)
         strengths = self._strengths(x)
         out = {o: self._output(o, strengths, x)[0] for o in self.output_names}
         if scalar:
             return {o: float(v) for o, v in out.items()}
         return out
+
+    def output_plan(self, name: str) -> TakagiSugenoPlan | MamdaniPlan:
+        """What the fast paths need to compute output ``name`` from rule strengths."""
+        rows = self._rules_of[name]
+        spec = self.spec.outputs[name]
+        if self.type == "takagi_sugeno":
+            clip = (spec.range.min, spec.range.max) if spec.range is not None else None
+            return TakagiSugenoPlan(name, rows, [self.rules[k].consequents[name] for k in rows], len(self.rules),  # type: ignore[misc]
+                                    spec.circular.period if spec.circular else None, clip)
+        y, term_mu, term_of_rule = self._mamdani_tables[name]
+        ops = self.spec.operators
+        return MamdaniPlan(name, rows, term_of_rule, term_mu.shape[0], y, term_mu,
+                           spec.defuzzifier.method if spec.defuzzifier else "centroid",
+                           ops.implication, ops.aggregation, self._exact.get(name))
 
     def explain(self, values: Mapping[str, float]) -> Explanation:
         """Every rule's firing strength and every output's aggregated set, for one point."""
@@ -268,93 +306,7 @@ class FuzzySystem:
     def _was_clipped(self, i: _Input, raw: float) -> bool:
         return i.spec.circular is None and not (i.spec.range.min <= raw <= i.spec.range.max)
 
-    # -- the scalar path: plain floats, no numpy call per term -------------------------
-    def _evaluate_point(self, values: Mapping[str, float]) -> dict[str, float]:
-        expected = self._check_names(values)
-        try:
-            x = {k: float(values[k]) for k in expected}
-        except (TypeError, ValueError) as exc:
-            raise EvaluationError(f"{self.source}: inputs must be numbers ({exc})") from None
-        for name, v in x.items():
-            if v != v:
-                raise EvaluationError(f"{self.source}: {name} is NaN")
-        degrees = [self._point_memberships(i, x) for i in self._inputs]
-        use_min = self.spec.and_operator == "min"
-        use_probor = self.spec.operators.or_ == "probor"
-        strengths = []
-        for clauses, weight in zip(self._clauses, self._weight_list):
-            w = 1.0
-            for position, terms in clauses:
-                mu = degrees[position]
-                degree = mu[terms[0]]
-                for t in terms[1:]:
-                    degree = degree + mu[t] - degree * mu[t] if use_probor else max(degree, mu[t])
-                w = min(w, degree) if use_min else w * degree
-            strengths.append(w * weight)
-        return {o: self._point_output(o, strengths, x) for o in self.output_names}
-
-    def _point_memberships(self, i: _Input, x: dict[str, float]) -> list[float]:
-        lo, hi = i.spec.range.min, i.spec.range.max
-        v = x[i.name]
-        if i.spec.circular is not None:
-            period = i.spec.circular.period
-            v = (v - lo) % period + lo
-            x[i.name] = v
-            return [_wrapped_mu(t, v, period, c) for t, c in zip(i.terms, i.copies)]
-        if v < lo or v > hi:
-            if self.spec.on_out_of_range == "error":
-                raise EvaluationError(f"{self.source}: {i.name} = {v:g} is outside its range [{lo:g}, {hi:g}]")
-            v = min(max(v, lo), hi)
-            x[i.name] = v
-        return [t.mu(v) for t in i.terms]
-
-    def _point_output(self, name: str, strengths: list[float], x: dict[str, float]) -> float:
-        rules = self._rules_of[name]
-        total = sum(strengths[k] for k in rules)
-        if self.type == "takagi_sugeno":
-            value = self._point_takagi_sugeno(name, rules, strengths, x, total) if total > 0 else math.nan
-        else:
-            value = self._point_mamdani(name, rules, strengths) if total > 0 else math.nan
-        if value == value:  # fired (not NaN)
-            self._held[name] = value
-            return value
-        return self._point_no_rule_fired(name, x)
-
-    def _point_takagi_sugeno(self, name: str, rules: list[int], strengths: list[float], x: dict[str, float], total: float) -> float:
-        spec = self.spec.outputs[name]
-        pairs = [(strengths[k], self._point_consequent(k, name, x)) for k in rules]
-        if spec.circular is not None:
-            turn = 2.0 * math.pi / spec.circular.period
-            value = math.atan2(sum(w * math.sin(c * turn) for w, c in pairs), sum(w * math.cos(c * turn) for w, c in pairs)) / turn
-        else:
-            value = sum(w * c for w, c in pairs) / total
-        if spec.range is not None:
-            value = spec.range.clip(value)
-        return value
-
-    def _point_consequent(self, k: int, name: str, x: dict[str, float]) -> float:
-        expression = self.rules[k].consequents[name]
-        constant = expression.constant_value  # type: ignore[union-attr]
-        return constant if constant is not None else float(expression(x))  # type: ignore[operator]
-
-    def _point_mamdani(self, name: str, rules: list[int], strengths: list[float]) -> float:
-        spec = self.spec.outputs[name]
-        y, term_mu, term_of_rule = self._mamdani_tables[name]
-        if self.spec.operators.aggregation == "max":
-            # max over rules of (alpha_r ∧ mu_t) = (max alpha of term t) ∧ mu_t
-            alpha = np.zeros(term_mu.shape[0])
-            for k, t in zip(rules, term_of_rule):
-                alpha[t] = max(alpha[t], strengths[k])
-            sets = np.minimum(alpha[:, None], term_mu) if self.spec.operators.implication == "min" else alpha[:, None] * term_mu
-            aggregated = sets.max(axis=0)
-        else:
-            alpha = np.array([strengths[k] for k in rules])
-            rows = term_mu[term_of_rule]
-            sets = np.minimum(alpha[:, None], rows) if self.spec.operators.implication == "min" else alpha[:, None] * rows
-            aggregated = np.minimum(sets.sum(axis=0), 1.0)
-        method = DEFUZZIFIERS[spec.defuzzifier.method if spec.defuzzifier else "centroid"]
-        return float(method(y, aggregated))
-
+    # -- no rule fired, for one point (the scalar fast path calls this) ------------------
     def _point_no_rule_fired(self, name: str, x: dict[str, float]) -> float:
         policy = self.spec.no_rule_fired(name)
         if policy.action == "error":
@@ -414,6 +366,8 @@ class FuzzySystem:
     def _grid(self, name: str) -> np.ndarray:
         spec = self.spec.outputs[name]
         resolution = (spec.defuzzifier.resolution if spec.defuzzifier else 1001)
+        if spec.defuzzifier is not None and spec.defuzzifier.exact:
+            resolution = _DISPLAY_RESOLUTION
         return np.linspace(spec.range.min, spec.range.max, resolution)  # type: ignore[union-attr]
 
     def _mamdani_table(self, name: str) -> tuple[np.ndarray, np.ndarray, list[int]]:
@@ -423,6 +377,12 @@ class FuzzySystem:
         term_mu = np.stack([t.membership(self._universe[name]) for t in spec.terms.values()])  # type: ignore[union-attr]
         term_of_rule = [labels.index(self.rules[k].consequents[name]) for k in self._rules_of[name]]  # type: ignore[arg-type]
         return self._universe[name], term_mu, term_of_rule
+
+    def _exact_centroid(self, name: str) -> ExactCentroid | None:
+        spec = self.spec.outputs[name]
+        if spec.defuzzifier is None or not spec.defuzzifier.exact:
+            return None
+        return ExactCentroid(spec.terms, spec.range.min, spec.range.max, self.spec.operators.implication)  # type: ignore[arg-type, union-attr]
 
     def _mamdani(self, name: str, rules: list[int], alpha: np.ndarray, detail: bool):
         spec = self.spec.outputs[name]
@@ -446,7 +406,12 @@ class FuzzySystem:
                 else a[:, :, None] * term_mu[term_of_rule][:, None, :]
             )  # (rules, B, N)
             aggregated = np.minimum(clipped.sum(axis=0), 1.0) if aggregation_sum else clipped.max(axis=0)
-            values[start:start + chunk] = method(y, aggregated)
+            if name in self._exact:
+                levels = np.stack([a[term_of_rule == t].max(axis=0) if (term_of_rule == t).any() else np.zeros(a.shape[1])
+                                   for t in range(term_mu.shape[0])])
+                values[start:start + chunk] = self._exact[name].batch(levels)
+            else:
+                values[start:start + chunk] = method(y, aggregated)
             last_set = aggregated
         values = values.reshape(shape)
         # An empty aggregated set (NaN from the defuzzifier) counts as "no rule fired".

@@ -108,12 +108,24 @@ class _Checker:
                     self.fail(path, f"Mamdani output '{name}' needs 'terms'")
                 if out.circular:
                     self.fail(path + ("circular",), "a circular output is only supported for takagi_sugeno files", key=True)
+                if out.defuzzifier is not None and out.defuzzifier.exact:
+                    self._check_exact_centroid(path, out)
             else:
                 for key in ("terms", "defuzzifier"):
                     if getattr(out, key) is not None:
                         self.fail(path + (key,), f"'{key}' belongs to Mamdani outputs; a takagi_sugeno output takes its values from the rules", key=True)
                 if out.circular and out.range is not None:
                     self.fail(path + ("range",), "a circular output is wrapped by its period; give no 'range'", key=True)
+
+    def _check_exact_centroid(self, path: PathKey, out: Any) -> None:
+        """The closed-form centroid needs straight-sided sets and max aggregation."""
+        if self.spec.operators.aggregation != "max":
+            self.fail(path + ("defuzzifier", "exact"), "the exact centroid needs 'aggregation: max' "
+                      f"(this file aggregates with '{self.spec.operators.aggregation}'); remove 'exact' to integrate on the grid")
+        for label, term in (out.terms or {}).items():
+            if term.breakpoints() is None:
+                self.fail(path + ("terms", label), f"term '{label}' ({term.text()}) is not piecewise linear, so the "
+                          "exact centroid (defuzzifier 'exact: true') cannot be used; remove 'exact' to integrate on the grid")
 
     def _check_every_output_used(self, rules: list[Rule]) -> None:
         used = {name for rule in rules for name in rule.consequents}

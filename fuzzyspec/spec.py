@@ -91,6 +91,15 @@ class Operators(Strict):
 class Defuzzifier(Strict):
     method: Literal["centroid", "bisector", "mean_of_maximum", "smallest_of_maximum", "largest_of_maximum"] = "centroid"
     resolution: int = Field(default=1001, ge=3, le=1_000_001)
+    # centroid only: integrate the piecewise-linear aggregated set in closed form instead
+    # of on `resolution` points (which then only sample the set for plots and explain).
+    exact: bool = False
+
+    @model_validator(mode="after")
+    def _exact_is_a_centroid(self) -> "Defuzzifier":
+        if self.exact and self.method != "centroid":
+            raise ValueError(f"'exact: true' is only available for method 'centroid', not '{self.method}'")
+        return self
 
 
 class InputSpec(Strict):

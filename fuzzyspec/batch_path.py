@@ -1,0 +1,90 @@
+"""The vectorised fast path: many points at once, in cache-sized chunks.
+
+Memberships go into one flat (slots × chunk) matrix laid out by
+:mod:`fuzzyspec.rule_tables`; the rule strengths are then one fancy index per clause
+column of the padded index table and an in-place product (or min). Chunks keep the
+working set in the processor's cache, which matters more than the number of numpy
+calls once a chunk holds a few thousand points.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Mapping
+
+import numpy as np
+
+from .membership_kernels import array_kernel, wrapped_array_kernel
+from .rule_tables import RuleTables
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .inference import FuzzySystem
+
+# Elements of the (rules × chunk) strength matrix per chunk: ~1 MB of float64, and at
+# most 4096 points (measured best on the project machine: 2 MB of L2 per core).
+_CHUNK_ELEMENTS = 1 << 17
+_MIN_CHUNK, _MAX_CHUNK = 256, 4096
+
+
+class BatchPath:
+    def __init__(self, fis: "FuzzySystem", tables: RuleTables):
+        self.fis = fis
+        self.tables = tables
+        self.use_min = fis.spec.and_operator == "min"
+        self.probor = fis.spec.operators.or_ == "probor"
+        self.weights = None if tables.unweighted else np.array(tables.weights)[:, None]
+        self.columns = [tables.padded[:, j].copy() for j in range(tables.padded.shape[1])]
+        self.kernels = []
+        for i in fis._inputs:
+            kernels = [array_kernel(t) for t in i.terms]
+            if i.spec.circular is not None:
+                kernels = [wrapped_array_kernel(k, i.spec.circular.period, c) for k, c in zip(kernels, i.copies)]
+            self.kernels.append((i.name, kernels))
+        self.outputs = [fis.output_plan(name) for name in fis.output_names]
+        per_point = max(len(tables.rule_slots), tables.n_slots)
+        if fis.type == "mamdani":
+            per_point = max(per_point, 4 * max(p.universe.size if p.exact is None else 64 for p in self.outputs))
+        self.chunk = int(min(max(_CHUNK_ELEMENTS // per_point, _MIN_CHUNK), _MAX_CHUNK))
+
+    def __call__(self, x: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """``x``: inputs already read, clipped and wrapped, all of one shape."""
+        shape = next(iter(x.values())).shape
+        flat = {k: np.ascontiguousarray(v, dtype=float).reshape(-1) for k, v in x.items()}
+        n = next(iter(flat.values())).size
+        out = {plan.name: np.empty(n) for plan in self.outputs}
+        for start in range(0, n, self.chunk):
+            part = {k: v[start:start + self.chunk] for k, v in flat.items()}
+            strengths = self.strengths(part)
+            for plan in self.outputs:
+                out[plan.name][start:start + self.chunk] = plan.batch(strengths, part)
+        return {k: v.reshape(shape) for k, v in out.items()}
+
+    def memberships(self, part: Mapping[str, np.ndarray]) -> np.ndarray:
+        t = self.tables
+        n = next(iter(part.values())).size
+        m = np.empty((t.n_slots, n))
+        slot = 0
+        for name, kernels in self.kernels:
+            v = part[name]
+            for kernel in kernels:
+                kernel(v, m[slot])
+                slot += 1
+        for j, slots in enumerate(t.or_slots):
+            degree = m[slots[0]].copy()
+            for s in slots[1:]:
+                degree = degree + m[s] - degree * m[s] if self.probor else np.maximum(degree, m[s])
+            m[t.n_term_slots + j] = degree
+        m[t.one_slot] = 1.0
+        return m
+
+    def strengths(self, part: Mapping[str, np.ndarray]) -> np.ndarray:
+        """(n_rules, chunk), weights applied."""
+        m = self.memberships(part)
+        s = m[self.columns[0]]
+        for c in self.columns[1:]:
+            if self.use_min:
+                np.minimum(s, m[c], out=s)
+            else:
+                s *= m[c]
+        if self.weights is not None:
+            s *= self.weights
+        return s

@@ -1,0 +1,196 @@
+"""How one output is computed from rule strengths, for one point and for a batch.
+
+A plan holds everything about one output that can be worked out at load time (which
+rules give it, their constant consequents, the Mamdani term of each rule, the sampled
+universe or the exact-centroid tables). Its ``point`` and ``batch`` methods do the same
+arithmetic in the same order, so the scalar and batch fast paths agree bit for bit
+wherever the consequents are constants. Both return NaN where no rule fired; the
+caller applies the file's no-rule-fired choice.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from functools import reduce
+from operator import add, mul
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from .defuzzifiers import DEFUZZIFIERS
+from .exact_centroid import ExactCentroid
+from .expression_kernels import compile_expression
+
+if sys.version_info < (3, 12):
+    _sequential_sum = sum  # left to right in doubles, like numpy's reduction over the rule axis
+else:  # sum() compensates from 3.12 on, which would no longer match the batch path bit for bit
+    def _sequential_sum(values) -> float:
+        return reduce(add, values)
+from .expressions import BoundExpression
+
+
+class TakagiSugenoPlan:
+    def __init__(self, name: str, rows: list[int], consequents: list[BoundExpression], n_rules: int,
+                 circular_period: float | None, clip: tuple[float, float] | None):
+        self.name = name
+        self.rows = rows
+        self.all_rules = rows == list(range(n_rules))
+        self.clip = clip
+        self.turn = 2.0 * math.pi / circular_period if circular_period else None
+        constants = [e.constant_value if e.constant_value is not None else 0.0 for e in consequents]
+        # Table cells repeat the same expression: each distinct one is evaluated once a call.
+        distinct: dict = {}
+        self.expressions = [(j, distinct.setdefault(e.node, len(distinct)))
+                            for j, e in enumerate(consequents) if e.constant_value is None]
+        self.trees = [BoundExpression(node, frozenset(), None) for node in distinct]
+        self.kernels = [compile_expression(node) for node in distinct]
+        self.constants = constants
+        if self.turn is not None:
+            self.sin = [math.sin(c * self.turn) for c in constants]
+            self.cos = [math.cos(c * self.turn) for c in constants]
+        self.column = np.array(constants)[:, None]
+
+    # -- one point ---------------------------------------------------------------------
+    def point(self, strengths: Sequence[float], env: Mapping[str, float] | None) -> float:
+        w = strengths if self.all_rules else [strengths[k] for k in self.rows]
+        if self.turn is not None:
+            return self._point_circular(w, env)
+        c = self.constants
+        if self.expressions:
+            c = list(c)
+            results = [k(env) for k in self.kernels]  # type: ignore[arg-type]
+            for j, e in self.expressions:
+                c[j] = results[e]
+        total = _sequential_sum(w)
+        if not total > 0.0:
+            return math.nan
+        num = _sequential_sum(map(mul, w, c))
+        if not total > 0.0:
+            return math.nan
+        value = num / total
+        if self.clip is not None:
+            lo, hi = self.clip
+            value = lo if value < lo else (hi if value > hi else value)
+        return value
+
+    def _point_circular(self, w: Sequence[float], env: Mapping[str, float] | None) -> float:
+        sin, cos = self.sin, self.cos
+        if self.expressions:
+            sin, cos = list(sin), list(cos)
+            results = [k(env) for k in self.kernels]  # type: ignore[arg-type]
+            for j, e in self.expressions:
+                angle = results[e] * self.turn  # type: ignore[operator]
+                sin[j], cos[j] = math.sin(angle), math.cos(angle)
+        ys = xs = total = 0.0
+        for s, a, b in zip(w, sin, cos):
+            ys += s * a
+            xs += s * b
+            total += s
+        if not total > 0.0:
+            return math.nan
+        return math.atan2(ys, xs) / self.turn  # type: ignore[operator]
+
+    # -- a batch -----------------------------------------------------------------------
+    def batch(self, strengths: np.ndarray, env: Mapping[str, np.ndarray]) -> np.ndarray:
+        """``strengths`` (n_rules, B) → values (B,), NaN where no rule fired."""
+        w = strengths if self.all_rules else strengths[self.rows]
+        total = w.sum(axis=0)
+        fired = total > 0.0
+        value = np.full(w.shape[1], np.nan)
+        if self.turn is not None:
+            angles = self._consequents(np.array(self.constants)[:, None], env, w.shape[1]) * self.turn
+            sin = np.array(self.sin)[:, None] if not self.expressions else np.sin(angles)
+            cos = np.array(self.cos)[:, None] if not self.expressions else np.cos(angles)
+            angle = np.arctan2((w * sin).sum(axis=0), (w * cos).sum(axis=0))
+            np.divide(angle, self.turn, out=value, where=fired)
+        else:
+            num = np.multiply(w, self._consequents(self.column, env, w.shape[1])).sum(axis=0)
+            np.divide(num, total, out=value, where=fired)
+        if self.clip is not None:
+            np.maximum(value, self.clip[0], out=value)
+            np.minimum(value, self.clip[1], out=value)
+        return value
+
+    def _consequents(self, column: np.ndarray, env: Mapping[str, np.ndarray], n: int) -> np.ndarray:
+        if not self.expressions:
+            return column
+        c = np.repeat(column, n, axis=1)
+        results = [tree(env) for tree in self.trees]
+        for j, e in self.expressions:
+            c[j] = results[e]
+        return c
+
+
+class MamdaniPlan:
+    def __init__(self, name: str, rows: list[int], term_of_rule: list[int], n_terms: int,
+                 universe: np.ndarray, term_mu: np.ndarray, method: str, implication: str,
+                 aggregation: str, exact: ExactCentroid | None):
+        self.name = name
+        self.rows = rows
+        self.term_of_rule = term_of_rule
+        self.pairs = list(zip(rows, term_of_rule))
+        self.n_terms = n_terms
+        self.rows_of_term = [[k for k, t in self.pairs if t == term] for term in range(n_terms)]
+        self.universe = universe
+        self.term_mu = term_mu
+        self.rule_mu = term_mu[term_of_rule]
+        self.defuzzify = DEFUZZIFIERS[method]
+        self.implication_min = implication == "min"
+        self.aggregation_max = aggregation == "max"
+        self.exact = exact
+        self.expressions: list = []
+
+    def point(self, strengths: Sequence[float], env: Mapping[str, float] | None) -> float:
+        if not self.aggregation_max:
+            alpha = np.array([strengths[k] for k in self.rows])
+            sets = np.minimum(alpha[:, None], self.rule_mu) if self.implication_min else alpha[:, None] * self.rule_mu
+            if not alpha.sum() > 0.0:
+                return math.nan
+            return float(self.defuzzify(self.universe, np.minimum(sets.sum(axis=0), 1.0)))
+        levels = [0.0] * self.n_terms
+        for k, t in self.pairs:
+            if strengths[k] > levels[t]:
+                levels[t] = strengths[k]
+        if not max(levels) > 0.0:
+            return math.nan
+        if self.exact is not None:
+            return self.exact.scalar(levels)
+        alpha = np.array(levels)[:, None]
+        sets = np.minimum(alpha, self.term_mu) if self.implication_min else alpha * self.term_mu
+        return float(self.defuzzify(self.universe, sets.max(axis=0)))
+
+    def levels(self, strengths: np.ndarray) -> np.ndarray:
+        """(n_terms, B): the strongest firing of the rules that conclude each term."""
+        alpha = np.zeros((self.n_terms, strengths.shape[1]))
+        for t, rows in enumerate(self.rows_of_term):
+            if rows:
+                alpha[t] = strengths[rows].max(axis=0)
+        return alpha
+
+    def batch(self, strengths: np.ndarray, env: Mapping[str, np.ndarray]) -> np.ndarray:
+        if not self.aggregation_max:
+            alpha = strengths[self.rows]
+            values = self._gridded_sum(alpha)
+            fired = alpha.sum(axis=0) > 0.0
+        else:
+            alpha = self.levels(strengths)
+            fired = alpha.max(axis=0) > 0.0
+            values = self.exact.batch(alpha) if self.exact is not None else self._gridded_max(alpha)
+        values[~fired] = np.nan
+        return values
+
+    def _gridded_max(self, alpha: np.ndarray) -> np.ndarray:
+        aggregated = np.zeros((alpha.shape[1], self.universe.size))
+        for t in range(self.n_terms):
+            level = alpha[t][:, None]
+            np.maximum(aggregated, np.minimum(level, self.term_mu[t]) if self.implication_min else level * self.term_mu[t],
+                       out=aggregated)
+        return self.defuzzify(self.universe, aggregated)
+
+    def _gridded_sum(self, alpha: np.ndarray) -> np.ndarray:
+        total = np.zeros((alpha.shape[1], self.universe.size))
+        for r in range(alpha.shape[0]):
+            level = alpha[r][:, None]
+            total += np.minimum(level, self.rule_mu[r]) if self.implication_min else level * self.rule_mu[r]
+        return self.defuzzify(self.universe, np.minimum(total, 1.0))
