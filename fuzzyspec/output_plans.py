@@ -20,6 +20,7 @@ import numpy as np
 
 from .defuzzifiers import DEFUZZIFIERS
 from .exact_centroid import ExactCentroid
+from .grid_centroid import GridCentroid
 from .expression_kernels import compile_expression
 
 if sys.version_info < (3, 12):
@@ -139,6 +140,10 @@ class MamdaniPlan:
         self.implication_min = implication == "min"
         self.aggregation_max = aggregation == "max"
         self.exact = exact
+        self.grid = None
+        if exact is None and method == "centroid" and self.implication_min and self.aggregation_max:
+            grid = GridCentroid(universe, term_mu)
+            self.grid = grid if grid.usable else None
         self.expressions: list = []
 
     def point(self, strengths: Sequence[float], env: Mapping[str, float] | None) -> float:
@@ -156,6 +161,8 @@ class MamdaniPlan:
             return math.nan
         if self.exact is not None:
             return self.exact.scalar(levels)
+        if self.grid is not None:
+            return self.grid.scalar(levels)
         alpha = np.array(levels)[:, None]
         sets = np.minimum(alpha, self.term_mu) if self.implication_min else alpha * self.term_mu
         return float(self.defuzzify(self.universe, sets.max(axis=0)))
@@ -176,7 +183,12 @@ class MamdaniPlan:
         else:
             alpha = self.levels(strengths)
             fired = alpha.max(axis=0) > 0.0
-            values = self.exact.batch(alpha) if self.exact is not None else self._gridded_max(alpha)
+            if self.exact is not None:
+                values = self.exact.batch(alpha)
+            elif self.grid is not None:
+                values = self.grid.batch(alpha)
+            else:
+                values = self._gridded_max(alpha)
         values[~fired] = np.nan
         return values
 
