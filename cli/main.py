@@ -327,6 +327,7 @@ def simulate(
 
 from fuzzy_diag.cli.interop import register as register_interop; register_interop(app)  # noqa: E402,E702 export / import
 from fuzzy_diag.cli.reproduce import register as register_reproduce; register_reproduce(app)  # noqa: E402,E702 reproduce / sweep
+from fuzzy_diag.cli.bench import register as register_bench; register_bench(app)  # noqa: E402,E702 bench
 
 
 def main() -> None:  # pragma: no cover - console entry point

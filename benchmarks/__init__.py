@@ -1,0 +1,1 @@
+"""Speed measurements of fuzzy-diag (``fuzzy-diag bench``); not part of the test suite."""
