@@ -79,7 +79,8 @@ class GridCentroid:
 def _overlapping_subsets(term_mu: np.ndarray):
     """(subset, profile) for every set of terms whose pointwise min is not all zero."""
     n = term_mu.shape[0]
-    alive = {(t,): term_mu[t] for t in range(n) if term_mu[t].max() > 0.0}
+    singles = {t for t in range(n) if term_mu[t].max() > 0.0}
+    alive = {(t,): term_mu[t] for t in sorted(singles)}
     yield from alive.items()
     size = 1
     while alive and size < n:
@@ -87,7 +88,7 @@ def _overlapping_subsets(term_mu: np.ndarray):
         grown = {}
         for subset in combinations(range(n), size):
             head = alive.get(subset[:-1])
-            if head is None or (subset[-1],) not in alive:
+            if head is None or subset[-1] not in singles:
                 continue
             profile = np.minimum(head, term_mu[subset[-1]])
             if profile.max() > 0.0:

@@ -1,0 +1,44 @@
+"""The MPC baseline's interface and limits, and batched runs in worker processes."""
+
+import dataclasses
+import math
+
+import pytest
+
+from fuzzy_diag.scenarios import batch, catalog, runner, world
+
+
+def short_world(name="builtin:paper/moving-2", seconds=1.0):
+    return dataclasses.replace(world.load_world(catalog.resolve(name)), time_limit=seconds)
+
+
+def test_mpc_decides_like_the_fuzzy_controller_within_the_robot_limits():
+    mpc = pytest.importorskip("fuzzy_diag.scenarios.mpc")
+    pytest.importorskip("scipy")
+    sim = runner.Simulation(short_world())
+    controller = mpc.MPCController.for_simulation(sim)
+    profile = sim.world.profile
+    for k in range(5):
+        command, decision = controller.decide(sim.perceive())
+        assert -profile.max_braking_mps2 - 1e-9 <= command.acceleration <= profile.max_acceleration_mps2 + 1e-9
+        assert abs(command.steering) <= profile.max_steering_rad + 1e-9
+        assert decision.mode == mpc.MPC and math.isfinite(decision.theta_fault)
+        sim.robot.step(command, sim.world.step)
+        sim.t = (k + 1) * sim.world.step
+    assert sim.robot.state.speed > 0.0  # it sets off toward the fault
+
+
+def test_mpc_goal_is_off_the_faults_wall_inside_the_cell():
+    mpc = pytest.importorskip("fuzzy_diag.scenarios.mpc")
+    w = short_world()
+    gx, gy = mpc.goal_point(w)
+    assert (gx, gy) == pytest.approx((w.fault[0], w.fault[1] - mpc.GOAL_OFFSET_M))
+
+
+def test_batched_runs_give_the_same_outcomes_in_one_or_two_processes():
+    variants = batch.parameter_sweep(short_world(seconds=0.5), 3)
+    assert [v.fault[0] for v in variants] == pytest.approx([1.0, 1.5, 2.0])
+    serial = batch.run_many(variants, workers=1)
+    parallel = batch.run_many(variants, workers=2)
+    assert serial == parallel
+    assert all(o.steps == 10 for o in serial)
