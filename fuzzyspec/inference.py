@@ -30,8 +30,6 @@ from .terms import Term
 
 # Mamdani batches are aggregated in chunks so that (samples × universe) stays small.
 _MAMDANI_CHUNK_ELEMENTS = 2_000_000
-# Points on which an exact-centroid output is sampled for explain() and plots.
-_DISPLAY_RESOLUTION = 1001
 
 
 @dataclass(frozen=True)
@@ -366,8 +364,6 @@ class FuzzySystem:
     def _grid(self, name: str) -> np.ndarray:
         spec = self.spec.outputs[name]
         resolution = (spec.defuzzifier.resolution if spec.defuzzifier else 1001)
-        if spec.defuzzifier is not None and spec.defuzzifier.exact:
-            resolution = _DISPLAY_RESOLUTION
         return np.linspace(spec.range.min, spec.range.max, resolution)  # type: ignore[union-attr]
 
     def _mamdani_table(self, name: str) -> tuple[np.ndarray, np.ndarray, list[int]]:
