@@ -178,7 +178,7 @@ class FuzzySystem:
     # -- public API --------------------------------------------------------------
     def evaluate(self, values: Mapping[str, float | np.ndarray]) -> dict[str, float | np.ndarray]:
         """Crisp outputs for crisp inputs (and signals): floats for scalars, arrays for arrays."""
-        if all(isinstance(v, (float, int)) or np.ndim(v) == 0 for v in values.values()):
+        if _plain_numbers(values) or all(isinstance(v, (float, int)) or np.ndim(v) == 0 for v in values.values()):
             return self._scalar_path(values)
         x, _ = self._read(values)
         out = self._batch_path(x)
@@ -436,6 +436,15 @@ class FuzzySystem:
         if value.ndim == 0:
             self._held[name] = float(value)
         return value
+
+
+def _plain_numbers(values: Mapping[str, object]) -> bool:
+    """True when every value is a Python float or int — the common case, checked in C
+    (the sum of such values is a float or an int; an array or a numpy scalar is not)."""
+    try:
+        return type(sum(values.values())) in (float, int)  # type: ignore[arg-type]
+    except TypeError:
+        return False
 
 
 def _first(mask: np.ndarray) -> tuple[int, ...]:

@@ -51,46 +51,61 @@ class TakagiSugenoPlan:
             self.sin = [math.sin(c * self.turn) for c in constants]
             self.cos = [math.cos(c * self.turn) for c in constants]
         self.column = np.array(constants)[:, None]
+        # By rule index (what the scalar path hands over: the rules that fired).
+        self.rule_mask = sum(1 << k for k in rows)
+        self.constant_of = [0.0] * n_rules
+        self.expression_of = [-1] * n_rules
+        for j, k in enumerate(rows):
+            self.constant_of[k] = constants[j]
+        for j, e in self.expressions:
+            self.expression_of[rows[j]] = e
+        if self.turn is not None:
+            self.sin_of, self.cos_of = [0.0] * n_rules, [0.0] * n_rules
+            for j, k in enumerate(rows):
+                self.sin_of[k], self.cos_of[k] = self.sin[j], self.cos[j]
 
     # -- one point ---------------------------------------------------------------------
-    def point(self, strengths: Sequence[float], env: Mapping[str, float] | None) -> float:
-        w = strengths if self.all_rules else [strengths[k] for k in self.rows]
+    def point(self, rules: Sequence[int], strengths: Sequence[float], env: Mapping[str, float] | None) -> float:
+        """``rules``: this output's rules that can fire, ascending; ``strengths`` theirs."""
+        if not rules:
+            return math.nan
         if self.turn is not None:
-            return self._point_circular(w, env)
-        c = self.constants
+            return self._point_circular(rules, strengths, env)
+        c = list(map(self.constant_of.__getitem__, rules))
         if self.expressions:
-            c = list(c)
-            results = [k(env) for k in self.kernels]  # type: ignore[arg-type]
-            for j, e in self.expressions:
-                c[j] = results[e]
-        total = _sequential_sum(w)
+            self._fill_expressions(rules, c, env, lambda v: v)
+        total = _sequential_sum(strengths)
         if not total > 0.0:
             return math.nan
-        num = _sequential_sum(map(mul, w, c))
-        if not total > 0.0:
-            return math.nan
-        value = num / total
+        value = _sequential_sum(map(mul, strengths, c)) / total
         if self.clip is not None:
             lo, hi = self.clip
             value = lo if value < lo else (hi if value > hi else value)
         return value
 
-    def _point_circular(self, w: Sequence[float], env: Mapping[str, float] | None) -> float:
-        sin, cos = self.sin, self.cos
+    def _fill_expressions(self, rules: Sequence[int], c: list, env, transform) -> None:
+        """Replace the entries of expression consequents by their values (each once)."""
+        done: dict[int, float] = {}
+        for n, k in enumerate(rules):
+            e = self.expression_of[k]
+            if e >= 0:
+                if e not in done:
+                    done[e] = transform(self.kernels[e](env))  # type: ignore[arg-type]
+                c[n] = done[e]
+
+    def _point_circular(self, rules: Sequence[int], strengths: Sequence[float], env) -> float:
+        turn = self.turn
+        sin = list(map(self.sin_of.__getitem__, rules))
+        cos = list(map(self.cos_of.__getitem__, rules))
         if self.expressions:
-            sin, cos = list(sin), list(cos)
-            results = [k(env) for k in self.kernels]  # type: ignore[arg-type]
-            for j, e in self.expressions:
-                angle = results[e] * self.turn  # type: ignore[operator]
-                sin[j], cos[j] = math.sin(angle), math.cos(angle)
-        ys = xs = total = 0.0
-        for s, a, b in zip(w, sin, cos):
-            ys += s * a
-            xs += s * b
-            total += s
+            self._fill_expressions(rules, sin, env, lambda v: math.sin(v * turn))
+            self._fill_expressions(rules, cos, env, lambda v: math.cos(v * turn))
+        total = _sequential_sum(strengths)
         if not total > 0.0:
             return math.nan
-        return math.atan2(ys, xs) / self.turn  # type: ignore[operator]
+        ys = _sequential_sum(map(mul, strengths, sin))
+        xs = _sequential_sum(map(mul, strengths, cos))
+        return math.atan2(ys, xs) / turn  # type: ignore[operator]
 
     # -- a batch -----------------------------------------------------------------------
     def batch(self, strengths: np.ndarray, env: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -140,23 +155,31 @@ class MamdaniPlan:
         self.implication_min = implication == "min"
         self.aggregation_max = aggregation == "max"
         self.exact = exact
+        self.rule_mask = sum(1 << k for k in rows)
+        self.term_of = {k: t for k, t in self.pairs}
+        self.row_of = {k: n for n, k in enumerate(rows)}
         self.grid = None
         if exact is None and method == "centroid" and self.implication_min and self.aggregation_max:
             grid = GridCentroid(universe, term_mu)
             self.grid = grid if grid.usable else None
         self.expressions: list = []
 
-    def point(self, strengths: Sequence[float], env: Mapping[str, float] | None) -> float:
+    def point(self, rules: Sequence[int], strengths: Sequence[float], env: Mapping[str, float] | None) -> float:
+        """``rules``: this output's rules that can fire, ascending; ``strengths`` theirs."""
         if not self.aggregation_max:
-            alpha = np.array([strengths[k] for k in self.rows])
+            alpha = np.zeros(len(self.rows))
+            for k, w in zip(rules, strengths):
+                alpha[self.row_of[k]] = w
             sets = np.minimum(alpha[:, None], self.rule_mu) if self.implication_min else alpha[:, None] * self.rule_mu
             if not alpha.sum() > 0.0:
                 return math.nan
             return float(self.defuzzify(self.universe, np.minimum(sets.sum(axis=0), 1.0)))
         levels = [0.0] * self.n_terms
-        for k, t in self.pairs:
-            if strengths[k] > levels[t]:
-                levels[t] = strengths[k]
+        term_of = self.term_of
+        for k, w in zip(rules, strengths):
+            t = term_of[k]
+            if w > levels[t]:
+                levels[t] = w
         if not max(levels) > 0.0:
             return math.nan
         if self.exact is not None:

@@ -21,6 +21,10 @@ class RuleTables:
     rule_slots: tuple[tuple[int, ...], ...]   # per rule: the slots AND-ed (no padding)
     padded: np.ndarray                        # (n_rules, max clauses), padded with `one_slot`
     weights: tuple[float, ...]
+    # Bitmasks over rules (bit k = rule k), for finding the rules that can fire:
+    slot_rules: tuple[int, ...]               # per term slot: rules with a clause that includes the term
+    free_rules: tuple[int, ...]               # per input: rules with no clause on it
+    term_offsets: tuple[int, ...]             # first term slot of each input
 
     @property
     def one_slot(self) -> int:
@@ -52,9 +56,17 @@ def build_rule_tables(term_counts: list[int], clauses: list[tuple[tuple[int, tup
             else:
                 slots.append(offsets[-1] + or_index.setdefault(flat, len(or_index)))
         rule_slots.append(tuple(slots))
+    slot_rules = [0] * offsets[-1]
+    free_rules = [(1 << len(clauses)) - 1] * len(term_counts)
+    for k, rule in enumerate(clauses):
+        for position, terms in rule:
+            free_rules[position] &= ~(1 << k)
+            for t in terms:
+                slot_rules[offsets[position] + t] |= 1 << k
     one = offsets[-1] + len(or_index)
     width = max([len(s) for s in rule_slots] + [1])
     padded = np.full((len(rule_slots), width), one, dtype=np.intp)
     for k, slots in enumerate(rule_slots):
         padded[k, :len(slots)] = slots
-    return RuleTables(offsets[-1], tuple(or_index), tuple(rule_slots), padded, tuple(float(w) for w in weights))
+    return RuleTables(offsets[-1], tuple(or_index), tuple(rule_slots), padded, tuple(float(w) for w in weights),
+                      tuple(slot_rules), tuple(free_rules), tuple(offsets[:-1]))

@@ -1,22 +1,21 @@
 """The scalar fast path: one point in plain floats, compiled once per rule file.
 
-Per call there is no numpy work for rule bases of ordinary size: memberships come from
-per-term closures, rule strengths from precomputed flat index tables, and the T–S sums
-are plain loops. Rule-heavy files (more than ``NUMPY_RULES`` rules) compute the
-strengths with one numpy fancy index over the flat membership vector instead, which
-is cheaper there than a Python loop over every rule.
+Per call there is no numpy work: memberships come from per-input interval readers
+(or per-term closures), and only the rules that can fire are touched. Each term slot
+carries a bitmask of the rules that use it, so the rules whose every clause has a
+non-zero membership are one AND of small integers per input; in the paper's tables
+that is a handful of rules out of dozens or hundreds.
 
-The arithmetic is the batch path's, operation for operation and in the same order, so
-for the piecewise-linear terms both give the same bits; the reference evaluator in
-:mod:`fuzzyspec.inference` sums in rule order and agrees to rounding.
+The arithmetic is the batch path's, operation for operation and in the same order
+(the batch path adds exact zeros for the rules skipped here, which changes no bit),
+so for the straight-sided terms both give the same bits; the reference evaluator in
+:mod:`fuzzyspec.inference` agrees to rounding.
 """
 
 from __future__ import annotations
 
-import math
+from operator import mul
 from typing import TYPE_CHECKING, Callable, Mapping
-
-import numpy as np
 
 from .errors import EvaluationError
 from .membership_kernels import input_reader, scalar_kernel, wrapped_scalar_kernel
@@ -25,9 +24,9 @@ from .rule_tables import RuleTables
 if TYPE_CHECKING:  # pragma: no cover
     from .inference import FuzzySystem
 
-# Above this many rules the strengths are computed with numpy (measured: the pure
-# Python loop costs ~0.2 µs a rule, the numpy version ~10 µs flat).
-NUMPY_RULES = 64
+SPARSE_FROM_RULES = 32
+
+Reader = tuple[int, float, float, "float | None", Callable[[float], list[float]], int, int, tuple[int, ...]]
 
 
 class ScalarPath:
@@ -36,13 +35,20 @@ class ScalarPath:
         self.tables = tables
         self.expected = fis.input_names + fis.signal_names
         self.clip_error = fis.spec.on_out_of_range == "error"
-        self.readers = [self._reader(i) for i in fis._inputs]
-        self.strengths = self._strength_function()
+        self.probor = fis.spec.operators.or_ == "probor"
+        self.readers = [self._reader(p, i) for p, i in enumerate(fis._inputs)]
+        self.all_rules = (1 << len(tables.rule_slots)) - 1
+        # Finding the rules that can fire costs ~0.1 µs per term; it pays off from a few
+        # dozen rules on (measured on the paper's files).
+        self.sparse = len(tables.rule_slots) > SPARSE_FROM_RULES
+        self.every_rule = list(range(len(tables.rule_slots)))
+        self.padded = [tuple(row) for row in tables.padded.tolist()]
+        self.strengths = _strength_function(self.padded, fis.spec.and_operator == "min",
+                                            None if tables.unweighted else list(tables.weights))
         self.outputs = [fis.output_plan(name) for name in fis.output_names]
         self.needs_env = any(plan.expressions for plan in self.outputs)
 
-    # -- compile -----------------------------------------------------------------------
-    def _reader(self, i) -> tuple[int, float, float, float | None, Callable[[float], list[float]]]:
+    def _reader(self, position: int, i) -> Reader:
         spec = i.spec
         period = spec.circular.period if spec.circular else None
         copies = list(i.copies) if period is not None else [(False, False)] * len(i.terms)
@@ -51,35 +57,31 @@ class ScalarPath:
             kernels = [scalar_kernel(t) for t in i.terms]
             if period is not None:
                 kernels = [wrapped_scalar_kernel(k, period, c) for k, c in zip(kernels, copies)]
-            read = lambda v: [k(v) for k in kernels]  # noqa: E731
-        return self.expected.index(i.name), spec.range.min, spec.range.max, period, read
-
-    def _strength_function(self) -> Callable[[list[float]], list[float]]:
-        t = self.tables
-        use_min = self.fis.spec.and_operator == "min"
-        weights = None if t.unweighted else list(t.weights)
-        if len(t.rule_slots) > NUMPY_RULES:
-            return _numpy_strengths(t, use_min, weights)
-        # Padding with the 1.0 slot is exact for both product and min.
-        padded = [tuple(row) for row in t.padded.tolist()]
-        rule = _PADDED_AND[(padded and len(padded[0]), use_min)] if len(padded[0]) <= 4 else None
-        if rule is None:
-            return lambda m: [_and(m, s, use_min) for s in padded] if weights is None else \
-                [_and(m, s, use_min) * w for s, w in zip(padded, weights)]
-        if weights is None:
-            return lambda m: rule(m, padded)
-        return lambda m: [s * w for s, w in zip(rule(m, padded), weights)]
+            if len(kernels) == 1:
+                (only,) = kernels
+                read = lambda v: [only(v)]  # noqa: E731
+            else:
+                read = lambda v: [k(v) for k in kernels]  # noqa: E731
+        offset = self.tables.term_offsets[position]
+        masks = self.tables.slot_rules[offset:offset + len(i.terms)]
+        return (self.expected.index(i.name), spec.range.min, spec.range.max, period, read,
+                self.tables.free_rules[position], offset, masks)
 
     # -- evaluate ----------------------------------------------------------------------
     def __call__(self, values: Mapping[str, float]) -> dict[str, float]:
         xs = self._read(values)
-        m = self._memberships(xs)
-        strengths = self.strengths(m)
+        m, fired = self._memberships(xs)
+        rules = _bits(fired) if self.sparse else self.every_rule
+        strengths = self.strengths(m, rules)
         env = dict(zip(self.expected, xs)) if self.needs_env else None
         fis = self.fis
         out = {}
         for plan in self.outputs:
-            value = plan.point(strengths, env)
+            if plan.rule_mask == self.all_rules:
+                value = plan.point(rules, strengths, env)
+            else:
+                mine = [n for n, k in enumerate(rules) if plan.rule_mask >> k & 1]
+                value = plan.point([rules[n] for n in mine], [strengths[n] for n in mine], env)
             if value == value:  # fired (not NaN)
                 fis._held[plan.name] = value
             else:
@@ -97,14 +99,18 @@ class ScalarPath:
             raise
         except (TypeError, ValueError) as exc:
             raise EvaluationError(f"{self.fis.source}: inputs must be numbers ({exc})") from None
-        for name, v in zip(self.expected, xs):
-            if v != v:
-                raise EvaluationError(f"{self.fis.source}: {name} is NaN")
+        total = sum(xs)
+        if total != total:  # a NaN somewhere (or +inf and -inf together)
+            for name, v in zip(self.expected, xs):
+                if v != v:
+                    raise EvaluationError(f"{self.fis.source}: {name} is NaN")
         return xs
 
-    def _memberships(self, xs: list[float]) -> list[float]:
+    def _memberships(self, xs: list[float]) -> tuple[list[float], int]:
+        """The flat membership vector and the bitmask of rules that can fire."""
         m: list[float] = []
-        for position, lo, hi, period, read in self.readers:
+        fired = self.all_rules
+        for position, lo, hi, period, read, free, offset, masks in self.readers:
             v = xs[position]
             if period is not None:
                 v = (v - lo) % period + lo
@@ -115,14 +121,45 @@ class ScalarPath:
                     raise EvaluationError(f"{self.fis.source}: {name} = {v:g} is outside its range [{lo:g}, {hi:g}]")
                 v = lo if v < lo else hi
                 xs[position] = v
-            m.extend(read(v))
+            degrees = read(v)
+            if self.sparse:
+                possible = free
+                for mu, mask in zip(degrees, masks):
+                    if mu > 0.0:
+                        possible |= mask
+                fired &= possible
+            m.extend(degrees)
         if self.tables.or_slots:
-            probor = self.fis.spec.operators.or_ == "probor"
-            m.extend([_or(m, slots, probor) for slots in self.tables.or_slots])
+            m.extend([_or(m, slots, self.probor) for slots in self.tables.or_slots])
         m.append(1.0)
-        return m
+        return m, fired
 
 
+def _bits(mask: int) -> list[int]:
+    """Positions of the set bits, ascending."""
+    out = []
+    while mask:
+        low = mask & -mask
+        out.append(low.bit_length() - 1)
+        mask ^= low
+    return out
+
+
+def _or(m: list[float], slots: tuple[int, ...], probor: bool) -> float:
+    degree = m[slots[0]]
+    for s in slots[1:]:
+        degree = degree + m[s] - degree * m[s] if probor else max(degree, m[s])
+    return degree
+
+
+def _and(m: list[float], slots: tuple[int, ...], use_min: bool) -> float:
+    w = 1.0
+    for s in slots:
+        w = min(w, m[s]) if use_min else w * m[s]
+    return w
+
+
+# Strengths of the listed rules from rows padded with the 1.0 slot (exact for product and min).
 _PADDED_AND: dict[tuple[int, bool], Callable[[list[float], list], list[float]]] = {
     (1, False): lambda m, rows: [m[a] for (a,) in rows],
     (2, False): lambda m, rows: [m[a] * m[b] for a, b in rows],
@@ -135,34 +172,16 @@ _PADDED_AND: dict[tuple[int, bool], Callable[[list[float], list], list[float]]] 
 }
 
 
-def _and(m: list[float], slots: tuple[int, ...], use_min: bool) -> float:
-    w = 1.0
-    for s in slots:
-        w = min(w, m[s]) if use_min else w * m[s]
-    return w
-
-
-def _or(m: list[float], slots: tuple[int, ...], probor: bool) -> float:
-    degree = m[slots[0]]
-    for s in slots[1:]:
-        degree = degree + m[s] - degree * m[s] if probor else max(degree, m[s])
-    return degree
-
-
-def _numpy_strengths(t: RuleTables, use_min: bool, weights: list[float] | None) -> Callable[[list[float]], list[float]]:
-    columns = [t.padded[:, j].copy() for j in range(t.padded.shape[1])]
-    w = None if weights is None else np.array(weights)
-
-    def strengths(m: list[float]) -> list[float]:
-        flat = np.array(m)
-        s = flat[columns[0]]
-        for c in columns[1:]:
-            if use_min:
-                np.minimum(s, flat[c], out=s)
-            else:
-                s *= flat[c]
-        if w is not None:
-            s *= w
-        return s.tolist()
-
-    return strengths
+def _strength_function(padded: list[tuple[int, ...]], use_min: bool,
+                       weights: list[float] | None) -> Callable[[list[float], list[int]], list[float]]:
+    width = len(padded[0]) if padded else 1
+    kernel = _PADDED_AND.get((width, use_min))
+    pick = padded.__getitem__
+    if kernel is None:
+        strengths = lambda m, rules: [_and(m, padded[k], use_min) for k in rules]  # noqa: E731
+    else:
+        strengths = lambda m, rules: kernel(m, map(pick, rules))  # noqa: E731
+    if weights is None:
+        return strengths
+    weight = weights.__getitem__
+    return lambda m, rules: list(map(mul, strengths(m, rules), map(weight, rules)))

@@ -5,9 +5,9 @@ Per step it solves, warm-started from the previous solution shifted by one step,
 
     min  Σ_k  |front_k − goal|² + w_v (v_k − v_ref,k)² + w_a a_k² + w_δ δ_k²   (+ terminal ×10)
     s.t. kinematic bicycle (rear axle, Euler, step 0.05 s, horizon 10), v in [0, v_max],
-         footprint clearance to every obstacle ≥ OBSTACLE_CLEARANCE_M (obstacles moving
-         at their sensed velocity), to every equipment wall ≥ EQUIPMENT_CLEARANCE_M,
-         a and δ within the robot's limits,
+         footprint clearance at every step to every obstacle ≥ OBSTACLE_CLEARANCE_M
+         (obstacles moving at their sensed velocity) and to the equipment (nearest
+         wall) ≥ EQUIPMENT_CLEARANCE_M, a and δ within the robot's limits,
 
 with scipy's SLSQP stopped after 3 iterations (the real-time budget the paper gives
 its MPC). The footprint is covered by two discs. Unlike the fuzzy controller the MPC
@@ -73,60 +73,64 @@ class MPCController:
         guess = np.concatenate([self.plan[1:self.horizon], self.plan[self.horizon - 1:self.horizon],
                                 self.plan[self.horizon + 1:], self.plan[-1:]])
         result = self._minimize(
-            lambda u: self._cost(start, u), guess, method="SLSQP", bounds=self.bounds,
-            constraints=[{"type": "ineq", "fun": lambda u: self._clearances(start, u, obstacles)}],
+            lambda u: float(self.costs(start, u[None, :])[0]), guess, method="SLSQP", bounds=self.bounds,
+            jac=lambda u: _forward_difference(lambda U: self.costs(start, U), u),
+            constraints=[{"type": "ineq", "fun": lambda u: self.clearances(start, u[None, :], obstacles)[0],
+                          "jac": lambda u: _forward_difference(lambda U: self.clearances(start, U, obstacles), u)}],
             options={"maxiter": self.iterations},
         )
         self.plan = np.clip(result.x, [b[0] for b in self.bounds], [b[1] for b in self.bounds])
         a, delta = float(self.plan[0]), float(self.plan[self.horizon])
         return Command(acceleration=a, steering=delta), self._decision(p, start, a, delta)
 
-    # -- the model -------------------------------------------------------------------------
-    def rollout(self, start: tuple[float, float, float, float], u: np.ndarray) -> list[tuple[float, float, float, float]]:
-        """Rear-axle states after each of the horizon's steps."""
-        x, y, th, v = start
-        dt, n = self.step, self.horizon
-        states = []
+    # -- the model, for many control sequences at once ----------------------------------------
+    def rollout(self, start: tuple[float, float, float, float], u: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Rear-axle x, y, heading, speed after each step: arrays (sequences, horizon)."""
+        n, dt = self.horizon, self.step
+        x = np.full(u.shape[0], start[0])
+        y, th, v = np.full_like(x, start[1]), np.full_like(x, start[2]), np.full_like(x, start[3])
+        out = np.empty((4, u.shape[0], n))
+        tan_delta = np.tan(u[:, n:])
         for k in range(n):
-            a, delta = u[k], u[n + k]
-            x += v * math.cos(th) * dt
-            y += v * math.sin(th) * dt
-            th += v * math.tan(delta) / self.wheelbase * dt
-            v = min(max(v + (a - v / self.tau) * dt, 0.0), self.v_max)
-            states.append((x, y, th, v))
-        return states
+            x = x + v * np.cos(th) * dt
+            y = y + v * np.sin(th) * dt
+            th = th + v * tan_delta[:, k] / self.wheelbase * dt
+            v = np.clip(v + (u[:, k] - v / self.tau) * dt, 0.0, self.v_max)
+            out[:, :, k] = x, y, th, v
+        return out[0], out[1], out[2], out[3]
+
+    def costs(self, start, u: np.ndarray) -> np.ndarray:
+        x, y, th, v = self.rollout(start, u)
+        ahead = self.wheelbase / 2.0 + self.half_length
+        d2 = (x + ahead * np.cos(th) - self.goal[0]) ** 2 + (y + ahead * np.sin(th) - self.goal[1]) ** 2
+        v_ref = CRUISE_MPS * np.minimum(1.0, np.sqrt(d2) / 0.3)  # slow down over the last 0.3 m
+        weight = np.ones(self.horizon)
+        weight[-1] = W_TERMINAL
+        n = self.horizon
+        return ((d2 * weight).sum(axis=1) + W_SPEED * ((v - v_ref) ** 2).sum(axis=1)
+                + W_ACCEL * (u[:, :n] ** 2).sum(axis=1) + W_STEER * (u[:, n:] ** 2).sum(axis=1))
+
+    def clearances(self, start, u: np.ndarray, obstacles) -> np.ndarray:
+        """(sequences, constraints): per step, each obstacle's clearance and the equipment's
+        clearance (nearest wall), over both discs, minus its floor; ≥ 0 is feasible.
+        Taking the minima keeps SLSQP's subproblem small (its cost grows with the
+        number of constraints much faster than with that of variables)."""
+        x, y, th, _ = self.rollout(start, u)
+        t = self.step * np.arange(1, self.horizon + 1)
+        discs = [(x + offset * np.cos(th), y + offset * np.sin(th)) for offset in self.disc_offsets]
+        parts = []
+        for (ox, oy), (vx, vy), radius in obstacles:
+            px, py = ox + vx * t, oy + vy * t
+            gap = np.minimum.reduce([np.hypot(dx - px, dy - py) for dx, dy in discs])
+            parts.append(gap - radius - self.disc_radius - OBSTACLE_CLEARANCE_M)
+        if self.walls:
+            gap = np.minimum.reduce([_segment_distances(dx, dy, a, b) for dx, dy in discs for a, b in self.walls])
+            parts.append(gap - self.disc_radius - EQUIPMENT_CLEARANCE_M)
+        return np.concatenate(parts, axis=1) if parts else np.zeros((u.shape[0], 1))
 
     def _front(self, x: float, y: float, th: float) -> tuple[float, float]:
         ahead = self.wheelbase / 2.0 + self.half_length
         return x + ahead * math.cos(th), y + ahead * math.sin(th)
-
-    def _cost(self, start, u: np.ndarray) -> float:
-        gx, gy = self.goal
-        total = 0.0
-        states = self.rollout(start, u)
-        for k, (x, y, th, v) in enumerate(states):
-            fx, fy = self._front(x, y, th)
-            d2 = (fx - gx) ** 2 + (fy - gy) ** 2
-            v_ref = CRUISE_MPS * min(1.0, math.sqrt(d2) / 0.3)  # slow down over the last 0.3 m
-            weight = W_TERMINAL if k == len(states) - 1 else 1.0
-            total += weight * d2 + W_SPEED * (v - v_ref) ** 2
-        n = self.horizon
-        return total + W_ACCEL * float(np.dot(u[:n], u[:n])) + W_STEER * float(np.dot(u[n:], u[n:]))
-
-    def _clearances(self, start, u: np.ndarray, obstacles) -> np.ndarray:
-        """Every (step, disc, obstacle or wall) clearance minus its floor; ≥ 0 is feasible."""
-        out = []
-        r = self.disc_radius
-        for k, (x, y, th, _) in enumerate(self.rollout(start, u), start=1):
-            t = k * self.step
-            c, s_ = math.cos(th), math.sin(th)
-            for offset in self.disc_offsets:
-                dx, dy = x + offset * c, y + offset * s_
-                for (ox, oy), (vx, vy), radius in obstacles:
-                    out.append(math.hypot(dx - (ox + vx * t), dy - (oy + vy * t)) - radius - r - OBSTACLE_CLEARANCE_M)
-                for a, b in self.walls:
-                    out.append(_segment_distance(dx, dy, a, b) - r - EQUIPMENT_CLEARANCE_M)
-        return np.array(out) if out else np.zeros(1)
 
     def _decision(self, p: Perception, start, a: float, delta: float) -> Decision:
         x, y, th, _ = start
@@ -150,6 +154,22 @@ def goal_point(world: World) -> tuple[float, float]:
     if (cx - fx) * nx + (cy - fy) * ny < 0:  # point the normal into the cell
         nx, ny = -nx, -ny
     return fx + GOAL_OFFSET_M * nx, fy + GOAL_OFFSET_M * ny
+
+
+def _forward_difference(f, u: np.ndarray, eps: float = 1e-6) -> np.ndarray:
+    """Jacobian of ``f`` (sequences → rows of values) at ``u``, from one batched call."""
+    batch = np.vstack([u, u + eps * np.eye(u.size)])
+    values = f(batch)
+    slopes = (values[1:] - values[0]) / eps   # (variables,) for a cost, (variables, constraints) otherwise
+    return slopes.T
+
+
+def _segment_distances(px: np.ndarray, py: np.ndarray, a: tuple[float, float], b: tuple[float, float]) -> np.ndarray:
+    (ax, ay), (bx, by) = a, b
+    dx, dy = bx - ax, by - ay
+    length2 = dx * dx + dy * dy
+    t = np.zeros_like(px) if length2 == 0 else np.clip(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0)
+    return np.hypot(px - (ax + t * dx), py - (ay + t * dy))
 
 
 def _segment_distance(px: float, py: float, a: tuple[float, float], b: tuple[float, float]) -> float:
