@@ -51,8 +51,9 @@ class GridCentroid:
 
     def scalar(self, alpha: Sequence[float]) -> float:
         area = moment = 0.0
-        for subset, sign, m, (wm, w, wym, wy) in zip(self.subsets, self.signs, self._sorted, self._prefix):
-            a = alpha[subset[0]] if len(subset) == 1 else min([alpha[t] for t in subset])
+        levels = [alpha[s[0]] if len(s) == 1 else (min(alpha[s[0]], alpha[s[1]]) if len(s) == 2 else min([alpha[t] for t in s]))
+                  for s in self.subsets]
+        for a, sign, m, (wm, w, wym, wy) in zip(levels, self.signs, self._sorted, self._prefix):
             if a <= 0.0:
                 continue
             j = bisect_right(m, a)

@@ -53,6 +53,7 @@ class TakagiSugenoPlan:
         self.column = np.array(constants)[:, None]
         # By rule index (what the scalar path hands over: the rules that fired).
         self.rule_mask = sum(1 << k for k in rows)
+        self.rows_list = list(rows)
         self.constant_of = [0.0] * n_rules
         self.expression_of = [-1] * n_rules
         for j, k in enumerate(rows):
@@ -71,8 +72,9 @@ class TakagiSugenoPlan:
             return math.nan
         if self.turn is not None:
             return self._point_circular(rules, strengths, env)
-        c = list(map(self.constant_of.__getitem__, rules))
+        c = self.constants if self.dense_is(rules) else list(map(self.constant_of.__getitem__, rules))
         if self.expressions:
+            c = list(c)
             self._fill_expressions(rules, c, env, lambda v: v)
         total = _sequential_sum(strengths)
         if not total > 0.0:
@@ -82,6 +84,10 @@ class TakagiSugenoPlan:
             lo, hi = self.clip
             value = lo if value < lo else (hi if value > hi else value)
         return value
+
+    def dense_is(self, rules: Sequence[int]) -> bool:
+        """Whether ``rules`` are all this output's rules (then the lists need no gathering)."""
+        return len(rules) == len(self.rows_list) and rules == self.rows_list
 
     def _fill_expressions(self, rules: Sequence[int], c: list, env, transform) -> None:
         """Replace the entries of expression consequents by their values (each once)."""
@@ -112,17 +118,19 @@ class TakagiSugenoPlan:
         """``strengths`` (n_rules, B) → values (B,), NaN where no rule fired."""
         w = strengths if self.all_rules else strengths[self.rows]
         total = w.sum(axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            if self.turn is not None:
+                angles = self._consequents(np.array(self.constants)[:, None], env, w.shape[1]) * self.turn
+                sin = np.array(self.sin)[:, None] if not self.expressions else np.sin(angles)
+                cos = np.array(self.cos)[:, None] if not self.expressions else np.cos(angles)
+                value = np.arctan2((w * sin).sum(axis=0), (w * cos).sum(axis=0))
+                value /= self.turn
+            else:
+                value = np.multiply(w, self._consequents(self.column, env, w.shape[1])).sum(axis=0)
+                value /= total
         fired = total > 0.0
-        value = np.full(w.shape[1], np.nan)
-        if self.turn is not None:
-            angles = self._consequents(np.array(self.constants)[:, None], env, w.shape[1]) * self.turn
-            sin = np.array(self.sin)[:, None] if not self.expressions else np.sin(angles)
-            cos = np.array(self.cos)[:, None] if not self.expressions else np.cos(angles)
-            angle = np.arctan2((w * sin).sum(axis=0), (w * cos).sum(axis=0))
-            np.divide(angle, self.turn, out=value, where=fired)
-        else:
-            num = np.multiply(w, self._consequents(self.column, env, w.shape[1])).sum(axis=0)
-            np.divide(num, total, out=value, where=fired)
+        if not fired.all():
+            value[~fired] = np.nan
         if self.clip is not None:
             np.maximum(value, self.clip[0], out=value)
             np.minimum(value, self.clip[1], out=value)
@@ -175,9 +183,7 @@ class MamdaniPlan:
                 return math.nan
             return float(self.defuzzify(self.universe, np.minimum(sets.sum(axis=0), 1.0)))
         levels = [0.0] * self.n_terms
-        term_of = self.term_of
-        for k, w in zip(rules, strengths):
-            t = term_of[k]
+        for t, w in zip(map(self.term_of.__getitem__, rules), strengths):
             if w > levels[t]:
                 levels[t] = w
         if not max(levels) > 0.0:
