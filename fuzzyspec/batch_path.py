@@ -42,7 +42,8 @@ class BatchPath:
         self.outputs = [fis.output_plan(name) for name in fis.output_names]
         per_point = max(len(tables.rule_slots), tables.n_slots)
         if fis.type == "mamdani":
-            per_point = max(per_point, 4 * max(64 if (p.exact or p.grid) else p.universe.size for p in self.outputs))
+            # The closed-form centroids need a few dozen numbers a point; a sampled set, the universe.
+            per_point = max(per_point, 4 * max(8 if (p.exact or p.grid) else p.universe.size for p in self.outputs))
         self.chunk = int(min(max(_CHUNK_ELEMENTS // per_point, _MIN_CHUNK), _MAX_CHUNK))
 
     def __call__(self, x: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:

@@ -188,9 +188,11 @@ class ExactCentroid:
         f0 = np.minimum(a, self._piece_at_lo)
         f1 = np.minimum(a, self._piece_at_hi, out=a)
         h0, h1 = y - lo, hi - y
-        area = self._piece_sign @ (h0 * (f0 + fy) + h1 * (fy + f1))
-        moment = self._piece_sign @ (h0 * (f0 * (2.0 * lo + y) + fy * (lo + 2.0 * y))
-                                     + h1 * (fy * (2.0 * y + hi) + f1 * (y + 2.0 * hi)))
+        # einsum, not a matrix product: BLAS would start threads for this tiny product,
+        # which on a shared 2-core machine costs more than the sum itself.
+        area = np.einsum("p,pb->b", self._piece_sign, h0 * (f0 + fy) + h1 * (fy + f1))
+        moment = np.einsum("p,pb->b", self._piece_sign, h0 * (f0 * (2.0 * lo + y) + fy * (lo + 2.0 * y))
+                           + h1 * (fy * (2.0 * y + hi) + f1 * (y + 2.0 * hi)))
         with np.errstate(invalid="ignore", divide="ignore"):
             return np.where(area > 0.0, (moment / 6.0) / (area / 2.0), np.nan)
 
