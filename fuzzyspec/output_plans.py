@@ -86,8 +86,8 @@ class TakagiSugenoPlan:
         return value
 
     def dense_is(self, rules: Sequence[int]) -> bool:
-        """Whether ``rules`` are all this output's rules (then the lists need no gathering)."""
-        return len(rules) == len(self.rows_list) and rules == self.rows_list
+        """Whether ``rules`` (a subset of this output's, ascending) are all of them."""
+        return len(rules) == len(self.rows_list)
 
     def _fill_expressions(self, rules: Sequence[int], c: list, env, transform) -> None:
         """Replace the entries of expression consequents by their values (each once)."""

@@ -177,10 +177,11 @@ def _strength_function(padded: list[tuple[int, ...]], use_min: bool,
     width = len(padded[0]) if padded else 1
     kernel = _PADDED_AND.get((width, use_min))
     pick = padded.__getitem__
+    n = len(padded)
     if kernel is None:
         strengths = lambda m, rules: [_and(m, padded[k], use_min) for k in rules]  # noqa: E731
-    else:
-        strengths = lambda m, rules: kernel(m, map(pick, rules))  # noqa: E731
+    else:  # every rule in play (the dense case) needs no gathering of rows
+        strengths = lambda m, rules: kernel(m, padded if len(rules) == n else map(pick, rules))  # noqa: E731
     if weights is None:
         return strengths
     weight = weights.__getitem__
