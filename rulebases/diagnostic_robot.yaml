@@ -22,15 +22,20 @@ switching:
 
 safety_boundary:
   # R_safe_sta = v_max^2 / (2 a_max) + v_max * t_delay + eps_sensor
-  #            = 0.05 m + 0.05 m + 0.30 m = 0.40 m  (d_obs measured as clearance)
-  # R_safe_dyn = R_safe_sta + k * v_rel^2 / (2 a_max); head-on at 0.1 + 0.1 m/s:
-  #            = 0.40 + 2 * 0.04 / 0.2 = 0.80 m. (The paper's k term is not dimensionally a
+  #            = 0.10 m + 0.05 m + 0.35 m = 0.50 m  (d_obs measured as clearance)
+  # R_safe_dyn = R_safe_sta + k * v_rel^2 / (2 a_max); head-on at 0.1 + 0.07 m/s (moving-1):
+  #            = 0.50 + 2 * 0.0289 / 0.1 = 1.08 m.
+  # Issue 5 tuning (scenarios/paper/): a_max 0.1 -> 0.05 and sensor_error 0.30 -> 0.35,
+  # i.e. R_safe_sta 0.40 -> 0.50 m and the dynamic term doubled. Why: static-2 (obstacle
+  # dead ahead 1.5 m up, equipment 0.5 m to the left) hit the obstacle with 0.40 m, the
+  # right turn began too late; moving-1 (head-on) needs the earlier dynamic trigger.
+  # (The paper's k term is not dimensionally a
   #            length: with k in s the sum has m and m*s; we use the numbers as the paper
   #            does, in SI units.)
   v_max_mps: 0.1        # the configured top speed = the desired 0.1 m/s of every paper test (P6 cruise)
-  a_max_mps2: 0.1       # P6, the largest traction level; also the drag deceleration at 0.1 m/s with zero traction (tau = 1 s), a lower bound on braking
+  a_max_mps2: 0.05      # was 0.1 (P6); issue 5: halved so that R_safe_dyn grows faster with v_rel (earlier dynamic trigger, moving-1) and R_safe_sta gains 0.05 m; the braking the rules rely on near obstacles is the 1 s drag (0.05-0.1 m/s^2 at cruise) plus light N levels
   t_delay_s: 0.5        # perception + decision + actuation: ~0.1 s sensing, control step, and the steering servo (90 deg/s) reaching 20 deg in ~0.25 s
-  sensor_error_m: 0.30  # ~0.05 m vision range error at 1-2 m plus 0.25 m manoeuvring margin (see notes): a tuning value, not a sensor datum
+  sensor_error_m: 0.35  # was 0.30; ~0.05 m vision range error plus 0.30 m manoeuvring margin (see notes): a tuning value, not a sensor datum (issue 5: static-2)
   k_s: 2.0              # paper Section 4.2.1: k = 2 s
   distance: clearance   # footprint (429 x 190 mm rectangle) to obstacle surface; the paper's results quote clearances, its formula uses centres, which with a 0.2 m obstacle would breach only after contact for R_safe < 0.42 m
 

@@ -29,33 +29,33 @@ on_out_of_range: clip
 
 constants:
   # --- steering levels (deg): the same values as static_avoidance.yaml -----------------
-  L1: {value: 8.0, unit: deg, note: "mild turn, R = 1.78 m (as static_avoidance.yaml)"}
-  L2: {value: 14.0, unit: deg, note: "firm turn, R = 1.0 m"}
-  L3: {value: 20.0, unit: deg, note: "strong turn, R = 0.69 m: head-on or fast crossing obstacle"}
-  L1E: {value: 11.0, unit: deg, note: "E level of L1: about 1.35 x L1"}
-  L2E: {value: 19.0, unit: deg, note: "E level of L2: about 1.35 x L2"}
-  L3E: {value: 26.0, unit: deg, note: "E level of L3: full lock (26.57 deg) less 0.57 deg"}
+  L1: {value: 10.0, unit: deg, note: "mild turn, R = 1.42 m (issue 5 tuning: was 8.0)"}
+  L2: {value: 18.0, unit: deg, note: "firm turn, R = 0.77 m (issue 5 tuning: was 14.0)"}
+  L3: {value: 26.0, unit: deg, note: "strong turn, R = 0.51 m, just under the lock: head-on (moving-1) needs every degree, with 20 deg it collided (issue 5 tuning: was 20.0)"}
+  L1E: {value: 14.0, unit: deg, note: "E level of L1: 1.4 x L1 (issue 5 tuning: was 11.0)"}
+  L2E: {value: 24.0, unit: deg, note: "E level of L2: 1.33 x L2 (issue 5 tuning: was 19.0)"}
+  L3E: {value: 26.5, unit: deg, note: "E level of L3: the steering lock less 0.07 deg (issue 5 tuning: was 26.0)"}
   # --- traction levels (m/s^2; cruise = level * 1 s): same values as navigation.yaml ---
-  P5: {value: 0.085, unit: m/s^2, note: "S level (paper): nearly the 0.1 m/s cruise"}
-  P3: {value: 0.055, unit: m/s^2, note: "'normal traction' of Table 7: obstacle moving away or passing clear"}
-  P2: {value: 0.040, unit: m/s^2, note: "moderate reduction: motion toward the robot's front; also the equipment-protection level (N/VN) at PC"}
-  P1: {value: 0.025, unit: m/s^2, note: "significant reduction: obstacle moving straight at the robot; equipment-protection level at E"}
-  N1: {value: -0.050, unit: m/s^2, note: "braking: obstacle ahead or abeam moving sideways across/into the path (let it pass)"}
-  P3E: {value: 0.0275, unit: m/s^2, note: "E level of P3: half"}
-  P2E: {value: 0.020, unit: m/s^2, note: "E level of P2: half"}
-  P1E: {value: 0.0125, unit: m/s^2, note: "E level of P1: half"}
-  N1E: {value: -0.100, unit: m/s^2, note: "E level of N1: twice the braking"}
+  P5: {value: 0.090, unit: m/s^2, note: "cruise 0.09 m/s (issue 5 tuning: was 0.085)"}
+  P3: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s (issue 5 tuning: was 0.055)"}
+  P2: {value: 0.060, unit: m/s^2, note: "cruise 0.06 m/s (issue 5 tuning: was 0.040)"}
+  P1: {value: 0.050, unit: m/s^2, note: "cruise 0.05 m/s: the slowest forward level. Raised with P2-P5 so that avoidance (Tables 4, 7 use P1-P3) keeps enough speed to turn: with tau = 1 s a level is a cruising speed and yaw rate = v tan(delta)/l, so at 0.025 m/s the robot could not get out of a head-on obstacle's way (moving-1 collided); creeping along the protection boundary at P1 is faster too, hence the weaker N levels below (issue 5 tuning: was 0.025)"}
+  N1: {value: -0.010, unit: m/s^2, note: "as navigation.yaml N1: light 'let it pass' braking; with -0.05 the robot stopped in the path of an obstacle crossing from the front-left and was hit (moving-2) (issue 5 tuning: was -0.050)"}
+  P3E: {value: 0.065, unit: m/s^2, note: "E level of P3, just under it: an emergency must not make the robot crawl (yaw rate = v tan(delta)/l), the moving-1 collision (issue 5 tuning: was 0.0275)"}
+  P2E: {value: 0.055, unit: m/s^2, note: "E level of P2, just under it (see P3E) (issue 5 tuning: was 0.020)"}
+  P1E: {value: 0.045, unit: m/s^2, note: "E level of P1, just under it (see P3E) (issue 5 tuning: was 0.0125)"}
+  N1E: {value: -0.020, unit: m/s^2, note: "E level of N1: twice the braking (issue 5 tuning: was -0.100)"}
   # --- breached-level breakpoints: identical to static_avoidance.yaml (the paper reuses
   # the static membership functions for the normalised dynamic level) -----------------
   B_E: {value: 0.30, unit: "1", note: "as static_avoidance.yaml"}
   B_PC: {value: 0.60, unit: "1", note: "as static_avoidance.yaml"}
   B_SAFE: {value: 1.00, unit: "1", note: "as static_avoidance.yaml"}
-  B_S: {value: 1.25, unit: "1", note: "as static_avoidance.yaml"}
+  B_S: {value: 1.35, unit: "1", note: "as static_avoidance.yaml (issue 5 tuning: was 1.25)"}
   # --- d_boundary breakpoints: identical to navigation.yaml -----------------------------
-  D_VN: {value: 0.02, unit: m, note: "as navigation.yaml"}
-  D_N: {value: 0.08, unit: m, note: "as navigation.yaml"}
-  D_M: {value: 0.20, unit: m, note: "as navigation.yaml"}
-  D_F: {value: 0.40, unit: m, note: "as navigation.yaml"}
+  D_VN: {value: 0.0, unit: m, note: "as navigation.yaml (issue 5 tuning: was 0.02)"}
+  D_N: {value: 0.10, unit: m, note: "as navigation.yaml (issue 5 tuning: was 0.08)"}
+  D_M: {value: 0.45, unit: m, note: "as navigation.yaml (issue 5 tuning: was 0.20)"}
+  D_F: {value: 0.65, unit: m, note: "as navigation.yaml (issue 5 tuning: was 0.40)"}
 
 inputs:
   breached:

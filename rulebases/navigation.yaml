@@ -29,25 +29,25 @@ constants:
   L6: {value: 25.0, unit: deg, note: "R = 0.54 m: near full lock (26.57 deg), 1.6 deg margin so the command stays holdable"}
   # --- traction levels (m/s^2, commanded acceleration; cruise speed = level * 1 s) -----
   P6: {value: 0.100, unit: m/s^2, note: "cruises at the desired 0.1 m/s (paper Section 6); also a_max of the safety boundary"}
-  P5: {value: 0.085, unit: m/s^2, note: "cruise 0.085 m/s: 15% under the desired speed"}
-  P4: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s"}
-  P3: {value: 0.055, unit: m/s^2, note: "cruise 0.055 m/s: roughly half speed while turning hard (HP/HN)"}
-  P2: {value: 0.040, unit: m/s^2, note: "cruise 0.04 m/s: slow, near equipment"}
-  P1: {value: 0.025, unit: m/s^2, note: "cruise 0.025 m/s: creep along the protection boundary"}
-  N1: {value: -0.050, unit: m/s^2, note: "lightest braking (with the 1 s drag about -0.15 m/s^2 total at 0.1 m/s)"}
-  N2: {value: -0.100, unit: m/s^2, note: "braking"}
-  N3: {value: -0.150, unit: m/s^2, note: "firm braking"}
-  N4: {value: -0.200, unit: m/s^2, note: "hardest braking: stop at the protection boundary with the fault dead ahead; from 0.1 m/s about 2 cm"}
+  P5: {value: 0.090, unit: m/s^2, note: "cruise 0.09 m/s (issue 5 tuning: was 0.085)"}
+  P4: {value: 0.080, unit: m/s^2, note: "cruise 0.08 m/s (issue 5 tuning: was 0.070)"}
+  P3: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s (issue 5 tuning: was 0.055)"}
+  P2: {value: 0.060, unit: m/s^2, note: "cruise 0.06 m/s (issue 5 tuning: was 0.040)"}
+  P1: {value: 0.050, unit: m/s^2, note: "cruise 0.05 m/s: the slowest forward level. Raised with P2-P5 so that avoidance (Tables 4, 7 use P1-P3) keeps enough speed to turn: with tau = 1 s a level is a cruising speed and yaw rate = v tan(delta)/l, so at 0.025 m/s the robot could not get out of a head-on obstacle's way (moving-1 collided); creeping along the protection boundary at P1 is faster too, hence the weaker N levels below (issue 5 tuning: was 0.025)"}
+  N1: {value: -0.010, unit: m/s^2, note: "lightest braking (HP/HN at VN): with the 1 s drag the robot still slows. Lowered with N2-N4: braking at VN with delta_theta M stopped the robot at rest before it had turned to the fault (stalls 30-35 cm off in the sweep); also Table 7's N1 'let it pass' braking left the robot standing in a crossing obstacle's path (moving-2) (issue 5 tuning: was -0.050)"}
+  N2: {value: -0.020, unit: m/s^2, note: "braking (MP/MN at VN): light, so that the robot can still turn toward the fault while creeping to the boundary (see N1) (issue 5 tuning: was -0.100)"}
+  N3: {value: -0.030, unit: m/s^2, note: "braking (SP/SN at VN): light (see N1) (issue 5 tuning: was -0.150)"}
+  N4: {value: -0.100, unit: m/s^2, note: "hardest braking: fault dead ahead at the boundary; with D_VN = 0 it acts on the boundary itself (issue 5 tuning: was -0.200)"}
   # --- d_boundary breakpoints (m, robot centre of mass to the nearest protection boundary,
   # which itself is 0.3 m in front of the equipment; 0 when on/inside it) --------------
-  D_VN: {value: 0.02, unit: m, note: "VN fully true below 2 cm: the centre of mass stops about on the boundary, i.e. the front (0.21 m ahead of it) about 8 cm from the equipment, as in the paper's results (6-11 cm)"}
-  D_N: {value: 0.08, unit: m, note: "N peak: 8 cm before the boundary, where N4 braking must already dominate for M/S"}
-  D_M: {value: 0.20, unit: m, note: "M peak: 0.2 m, two seconds of travel at 0.1 m/s, time for the 1 s speed lag to settle"}
-  D_F: {value: 0.40, unit: m, note: "F fully true beyond 0.4 m: free space, full speed"}
+  D_VN: {value: 0.0, unit: m, note: "VN fully true only on/inside the protection boundary (d_boundary = 0): the robot stops with its centre about on the boundary, the front ~9 cm from the equipment facing it. Was 0.02: the braking blend stopped the robot a few cm early, the sweep's mean final distance was 19.4 cm (> the paper's 18.7) (issue 5 tuning: was 0.02)"}
+  D_N: {value: 0.10, unit: m, note: "N peak 0.10 m before the boundary (0.4 m from the equipment). Raised with D_M so that at ~0.17 m (static-2: start 0.5 m from the left wall) N dominates and Table 3 steers away from the equipment, as the paper reports; with 0.08/0.20 the F/M row (toward the fault, i.e. toward the wall) and the N row (away) cancelled and the robot drove into the obstacle (issue 5 tuning: was 0.08)"}
+  D_M: {value: 0.45, unit: m, note: "M peak 0.45 m (see D_N: N must own ~0.15-0.2 m) (issue 5 tuning: was 0.20)"}
+  D_F: {value: 0.65, unit: m, note: "F fully true beyond 0.65 m: free space, full speed (issue 5 tuning: was 0.40)"}
   # --- delta_theta breakpoints (deg, |wrap(theta_fault - theta_boundary)|, 0..180) ------
-  DT_S: {value: 20.0, unit: deg, note: "S fully true below 20 deg: the fault is almost in the direction of the nearest equipment, turn freely to face it"}
-  DT_M: {value: 50.0, unit: deg, note: "M peak: fault probably on the nearest equipment but still some way along it: suppress early turning"}
-  DT_L: {value: 90.0, unit: deg, note: "L fully true from 90 deg: the paper's criterion for 'the fault is not on the nearest equipment'"}
+  DT_S: {value: 20.0, unit: deg, note: "S fully true below 20 deg: the fault is almost in the direction of the nearest equipment, turn freely to face it (issue 5 tuning: was 20.0)"}
+  DT_M: {value: 40.0, unit: deg, note: "M peak 40 deg. Lowered with DT_L so that Large (creep on at P1, steering suppressed) holds down to ~65 deg (issue 5 tuning: was 50.0)"}
+  DT_L: {value: 65.0, unit: deg, note: "L fully true from 65 deg (still 1 at 90, the paper's 'not on the nearest equipment'). Was 90: along the boundary with the fault ahead on the same wall (delta_theta 70-80) the M share braked the robot to a stop 1 m short (nav-c, nav-f stalled); 65 keeps boundary following going, as the paper describes for Fig. 26c/f (issue 5 tuning: was 90.0)"}
 
 inputs:
   theta_fault:
@@ -80,17 +80,17 @@ inputs:
     unit: deg
     range: {min: 0, max: 180}
     terms:
-      S: {shape: left_shoulder, a: DT_S, b: DT_M}              # 1 below 20, 0 from 50
-      M: {shape: triangle, a: DT_S, b: DT_M, c: DT_L}          # 20 / 50 / 90
-      L: {shape: right_shoulder, a: DT_M, b: DT_L}             # 0 below 50, 1 from 90
+      S: {shape: left_shoulder, a: DT_S, b: DT_M}              # 1 below 20, 0 from 40
+      M: {shape: triangle, a: DT_S, b: DT_M, c: DT_L}          # 20 / 40 / 65
+      L: {shape: right_shoulder, a: DT_M, b: DT_L}             # 0 below 40, 1 from 65
   d_boundary:
     unit: m
     range: {min: 0, max: 5}
     terms:
-      VN: {shape: left_shoulder, a: D_VN, b: D_N}              # 1 up to 0.02 m, 0 from 0.08 m
-      N:  {shape: triangle, a: D_VN, b: D_N, c: D_M}           # 0.02 / 0.08 / 0.20 m
-      M:  {shape: triangle, a: D_N, b: D_M, c: D_F}            # 0.08 / 0.20 / 0.40 m
-      F:  {shape: right_shoulder, a: D_M, b: D_F}              # 0 below 0.2 m, 1 from 0.4 m
+      VN: {shape: left_shoulder, a: D_VN, b: D_N}              # 1 only at 0 (on/inside the boundary), 0 from 0.10 m
+      N:  {shape: triangle, a: D_VN, b: D_N, c: D_M}           # 0 / 0.10 / 0.45 m
+      M:  {shape: triangle, a: D_N, b: D_M, c: D_F}            # 0.10 / 0.45 / 0.65 m
+      F:  {shape: right_shoulder, a: D_M, b: D_F}              # 0 below 0.45 m, 1 from 0.65 m
 
 outputs:
   steering:

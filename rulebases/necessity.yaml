@@ -26,7 +26,7 @@ constants:
   B_E: {value: 0.30, unit: "1", note: "as static_avoidance.yaml"}
   B_PC: {value: 0.60, unit: "1", note: "as static_avoidance.yaml"}
   B_SAFE: {value: 1.00, unit: "1", note: "as static_avoidance.yaml"}
-  B_S: {value: 1.25, unit: "1", note: "as static_avoidance.yaml"}
+  B_S: {value: 1.35, unit: "1", note: "as static_avoidance.yaml (issue 5 tuning: was 1.25)"}
   # --- output set peaks on [0, 1] ------------------------------------------------------
   NEC_MED: {value: 0.3333, unit: "1", note: "Med peak: a third of the way up; Med alone defuzzifies to 1/3 < T_avoid"}
   NEC_HIGH: {value: 0.6667, unit: "1", note: "High peak: two thirds; High alone defuzzifies to 2/3 > T_avoid"}

@@ -34,42 +34,42 @@ on_out_of_range: clip
 constants:
   # --- steering levels (deg, commanded front-wheel angle, + = left) -------------------
   # Avoidance levels are larger than the navigation ones: L3 must swing the robot round a
-  # 0.2 m obstacle dead ahead that is only about R_safe (0.40 m, diagnostic_robot.yaml) away.
-  L1: {value: 8.0, unit: deg, note: "obstacle well off-axis (MP/MN, ~60 deg): mild turn away, R = 1.78 m"}
-  L2: {value: 14.0, unit: deg, note: "obstacle slightly off-axis (SP/SN, ~30 deg): firm turn away, R = 1.0 m"}
-  L3: {value: 20.0, unit: deg, note: "obstacle dead ahead: strong turn, R = 0.69 m, 6.6 deg short of the lock"}
-  L1E: {value: 11.0, unit: deg, note: "E level of L1: about 1.35 x L1"}
-  L2E: {value: 19.0, unit: deg, note: "E level of L2: about 1.35 x L2"}
-  L3E: {value: 26.0, unit: deg, note: "E level of L3: full lock (26.57 deg) less 0.57 deg, R = 0.51 m"}
+  # 0.2 m obstacle dead ahead that is only about R_safe (0.50 m, diagnostic_robot.yaml) away.
+  L1: {value: 10.0, unit: deg, note: "obstacle well off-axis (MP/MN): mild turn away, R = 1.42 m (issue 5 tuning: was 8.0)"}
+  L2: {value: 16.0, unit: deg, note: "obstacle slightly off-axis (SP/SN): firm turn away, R = 0.87 m (issue 5 tuning: was 14.0)"}
+  L3: {value: 24.0, unit: deg, note: "obstacle dead ahead: strong turn, R = 0.56 m. Raised from 20 with L1, L2: static-2 (obstacle dead ahead, equipment 0.5 m to the left) needs the full right turn to pass at >= 5 cm (issue 5 tuning: was 20.0)"}
+  L1E: {value: 13.0, unit: deg, note: "E level of L1: about 1.3 x L1 (issue 5 tuning: was 11.0)"}
+  L2E: {value: 21.0, unit: deg, note: "E level of L2: about 1.3 x L2 (issue 5 tuning: was 19.0)"}
+  L3E: {value: 26.5, unit: deg, note: "E level of L3: the steering lock (26.57 deg) less 0.07 deg (issue 5 tuning: was 26.0)"}
   # --- traction levels (m/s^2; cruise speed = level * 1 s). P1-P5 and N1 have the same
   # values as the same names in navigation.yaml, so a level means the same speed in
   # every controller. --------------------------------------------------------------------
-  P5: {value: 0.085, unit: m/s^2, note: "S level and obstacle behind/beside at F/M: nearly the 0.1 m/s cruise"}
-  P4: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s"}
-  P3: {value: 0.055, unit: m/s^2, note: "cruise 0.055 m/s"}
-  P2: {value: 0.040, unit: m/s^2, note: "cruise 0.04 m/s: obstacle dead ahead, slow while swerving"}
-  P1: {value: 0.025, unit: m/s^2, note: "cruise 0.025 m/s: creep"}
-  N1: {value: -0.050, unit: m/s^2, note: "braking: obstacle ahead and equipment very near with the fault on it"}
-  P5E: {value: 0.0425, unit: m/s^2, note: "E level of P5: half (less forward traction, paper 4.1.2 (2))"}
-  P4E: {value: 0.035, unit: m/s^2, note: "E level of P4: half"}
-  P3E: {value: 0.0275, unit: m/s^2, note: "E level of P3: half"}
-  P2E: {value: 0.020, unit: m/s^2, note: "E level of P2: half; obstacle dead ahead in an emergency: 0.02 m/s while swerving at L3E"}
-  P1E: {value: 0.0125, unit: m/s^2, note: "E level of P1: half"}
-  N1E: {value: -0.100, unit: m/s^2, note: "E level of N1: twice the braking"}
+  P5: {value: 0.090, unit: m/s^2, note: "cruise 0.09 m/s (issue 5 tuning: was 0.085)"}
+  P4: {value: 0.080, unit: m/s^2, note: "cruise 0.08 m/s (issue 5 tuning: was 0.070)"}
+  P3: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s (issue 5 tuning: was 0.055)"}
+  P2: {value: 0.060, unit: m/s^2, note: "cruise 0.06 m/s (issue 5 tuning: was 0.040)"}
+  P1: {value: 0.050, unit: m/s^2, note: "cruise 0.05 m/s: the slowest forward level. Raised with P2-P5 so that avoidance (Tables 4, 7 use P1-P3) keeps enough speed to turn: with tau = 1 s a level is a cruising speed and yaw rate = v tan(delta)/l, so at 0.025 m/s the robot could not get out of a head-on obstacle's way (moving-1 collided); creeping along the protection boundary at P1 is faster too, hence the weaker N levels below (issue 5 tuning: was 0.025)"}
+  N1: {value: -0.010, unit: m/s^2, note: "as navigation.yaml N1 (the same level in every controller) (issue 5 tuning: was -0.050)"}
+  P5E: {value: 0.045, unit: m/s^2, note: "E level of P5: half (issue 5 tuning: was 0.0425)"}
+  P4E: {value: 0.040, unit: m/s^2, note: "E level of P4: half (issue 5 tuning: was 0.035)"}
+  P3E: {value: 0.035, unit: m/s^2, note: "E level of P3: half (issue 5 tuning: was 0.0275)"}
+  P2E: {value: 0.030, unit: m/s^2, note: "E level of P2: half (issue 5 tuning: was 0.020)"}
+  P1E: {value: 0.025, unit: m/s^2, note: "E level of P1: half (issue 5 tuning: was 0.0125)"}
+  N1E: {value: -0.020, unit: m/s^2, note: "E level of N1: twice the braking (issue 5 tuning: was -0.100)"}
   # --- breached-level breakpoints (L = d_obs / R_safe, dimensionless; paper Fig. 12
   # gives no numbers; S only when L > 1, i.e. outside the safety boundary) -------------
   B_E: {value: 0.30, unit: "1", note: "E fully true below 0.3: the obstacle is inside 30% of the safety radius"}
   B_PC: {value: 0.60, unit: "1", note: "E ends / PC fully true from 0.6: the outer part of the safety boundary is 'possible collision'"}
   B_SAFE: {value: 1.00, unit: "1", note: "the safety boundary: S is 0 up to L = 1 (paper: S when L > 1), PC fully true up to it"}
-  B_S: {value: 1.25, unit: "1", note: "S fully true from 1.25: a 25% band outside the boundary blends avoidance out smoothly"}
+  B_S: {value: 1.35, unit: "1", note: "S fully true from 1.35: avoidance blends in over a 35% band outside the boundary, so the steering is already firm when necessity crosses T_avoid (moving-1 head-on: 0.5 cm clearance with 1.25, 3-6 cm with 1.35-1.5). Was 1.25 (issue 5 tuning: was 1.25)"}
   # --- d_boundary and delta_theta breakpoints: identical to navigation.yaml -----------
-  D_VN: {value: 0.02, unit: m, note: "as navigation.yaml"}
-  D_N: {value: 0.08, unit: m, note: "as navigation.yaml"}
-  D_M: {value: 0.20, unit: m, note: "as navigation.yaml"}
-  D_F: {value: 0.40, unit: m, note: "as navigation.yaml"}
-  DT_S: {value: 20.0, unit: deg, note: "as navigation.yaml"}
-  DT_M: {value: 50.0, unit: deg, note: "as navigation.yaml"}
-  DT_L: {value: 90.0, unit: deg, note: "as navigation.yaml"}
+  D_VN: {value: 0.0, unit: m, note: "as navigation.yaml (issue 5 tuning: was 0.02)"}
+  D_N: {value: 0.10, unit: m, note: "as navigation.yaml (issue 5 tuning: was 0.08)"}
+  D_M: {value: 0.45, unit: m, note: "as navigation.yaml (issue 5 tuning: was 0.20)"}
+  D_F: {value: 0.65, unit: m, note: "as navigation.yaml (issue 5 tuning: was 0.40)"}
+  DT_S: {value: 20.0, unit: deg, note: "as navigation.yaml (issue 5 tuning: was 20.0)"}
+  DT_M: {value: 40.0, unit: deg, note: "as navigation.yaml (issue 5 tuning: was 50.0)"}
+  DT_L: {value: 65.0, unit: deg, note: "as navigation.yaml (issue 5 tuning: was 90.0)"}
 
 inputs:
   breached:
@@ -77,8 +77,8 @@ inputs:
     range: {min: 0, max: 1.5}   # clipped above 1.5, where S is fully true anyway
     terms:
       E:  {shape: left_shoulder, a: B_E, b: B_PC}                   # 1 below 0.3, 0 from 0.6
-      PC: {shape: trapezoid, a: B_E, b: B_PC, c: B_SAFE, d: B_S}    # 0.3 / 0.6 / 1.0 / 1.25
-      S:  {shape: right_shoulder, a: B_SAFE, b: B_S}                # 0 up to 1.0, 1 from 1.25
+      PC: {shape: trapezoid, a: B_E, b: B_PC, c: B_SAFE, d: B_S}    # 0.3 / 0.6 / 1.0 / 1.35
+      S:  {shape: right_shoulder, a: B_SAFE, b: B_S}                # 0 up to 1.0, 1 from 1.35
   theta_obs:
     unit: deg
     range: {min: -180, max: 180}

@@ -18,7 +18,7 @@ constants:
   B_E: {value: 0.30, unit: "1", note: "as static_avoidance.yaml"}
   B_PC: {value: 0.60, unit: "1", note: "as static_avoidance.yaml"}
   B_SAFE: {value: 1.00, unit: "1", note: "as static_avoidance.yaml"}
-  B_S: {value: 1.25, unit: "1", note: "as static_avoidance.yaml"}
+  B_S: {value: 1.35, unit: "1", note: "as static_avoidance.yaml (issue 5 tuning: was 1.25)"}
   URG_MED: {value: 0.5, unit: "1", note: "Med peak in the middle of [0, 1]"}
 
 inputs:

@@ -1,7 +1,10 @@
 schema_version: 1
 name: moving-3
 description: >-
-  x
+  Dynamic scenario 3 (Fig. 31): start (1.5, 0), fault (1.5, 3.0) (paper); an obstacle
+  crosses the robot's path laterally from the front-left and the robot brakes. OUR
+  CHOICES: obstacle r 0.15 m from (0.5, 1.5) moving right at 0.1 m/s for 20 s (it ends at
+  (2.5, 1.5)).
 seed: 1
 
 world:
@@ -33,7 +36,9 @@ controller:
 sim:
   step_s: 0.05
   time_limit_s: 120
-  end: {arrive_radius_m: 0.30, stopped_speed_mps: 0.002, stopped_for_s: 1.0}
+  # stopped_for_s 5: the robot may brake and wait for a moving obstacle to pass (paper 6.3);
+  # a shorter wait would end the run as "stalled" while it waits.
+  end: {arrive_radius_m: 0.30, stopped_speed_mps: 0.002, stopped_for_s: 5.0}
 
 reference:
   source: Mu et al., Sensors 2025, 25(19), 6127, Section 6.3, Figure 31 (dynamic scenario 3)

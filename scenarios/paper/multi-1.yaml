@@ -1,7 +1,11 @@
 schema_version: 1
 name: multi-1
 description: >-
-  x
+  Multi-objective scenario 1 (Section 6.4, Fig. 35), positions from the paper: 5 m cell,
+  start (2.0, 0), fault (4.0, 5.0), static obstacle at (2.5, 2.5), moving obstacle along y
+  = 2.0 from the right, starting with the robot. The robot first avoids the moving
+  obstacle, then the static one. OUR CHOICES: static r 0.2 m; moving r 0.15 m from (4.6,
+  2.0) at 0.1 m/s to the left for 40 s.
 seed: 1
 
 world:
@@ -34,7 +38,9 @@ controller:
 sim:
   step_s: 0.05
   time_limit_s: 150
-  end: {arrive_radius_m: 0.30, stopped_speed_mps: 0.002, stopped_for_s: 1.0}
+  # stopped_for_s 5: the robot may brake and wait for a moving obstacle to pass (paper 6.3);
+  # a shorter wait would end the run as "stalled" while it waits.
+  end: {arrive_radius_m: 0.30, stopped_speed_mps: 0.002, stopped_for_s: 5.0}
 
 reference:
   source: Mu et al., Sensors 2025, 25(19), 6127, Section 6.4, Figure 35 (multi-objective scenario 1)

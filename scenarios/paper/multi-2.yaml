@@ -1,7 +1,12 @@
 schema_version: 1
 name: multi-2
 description: >-
-  x
+  Multi-objective scenario 2 (Fig. 36), positions from the paper: as multi-1 with the
+  static obstacle at (2.5, 2.0) and the moving one behind it along y = 2.5, right to left,
+  starting with the robot. The robot first avoids the static obstacle, then the moving one
+  becomes the more urgent. OUR CHOICES: static r 0.2 m; moving r 0.15 m from (4.8, 2.5) at
+  0.06 m/s for 70 s (it stops at (0.6, 2.5)). At 0.1 m/s from (4.6, 2.5) the moving
+  obstacle never became the priority.
 seed: 1
 
 world:
@@ -25,8 +30,8 @@ obstacles:
   pillar: {radius_m: 0.2, position: {x: 2.5, y: 2.0}}
   cart:
     radius_m: 0.15
-    position: {x: 4.6, y: 2.5}
-    motion: {velocity_mps: {x: -0.1, y: 0.0}, start_s: 0, stop_s: 40}
+    position: {x: 4.8, y: 2.5}
+    motion: {velocity_mps: {x: -0.06, y: 0.0}, start_s: 0, stop_s: 70}
 
 controller:
   hierarchy: builtin:diagnostic_robot
@@ -34,7 +39,9 @@ controller:
 sim:
   step_s: 0.05
   time_limit_s: 150
-  end: {arrive_radius_m: 0.30, stopped_speed_mps: 0.002, stopped_for_s: 1.0}
+  # stopped_for_s 5: the robot may brake and wait for a moving obstacle to pass (paper 6.3);
+  # a shorter wait would end the run as "stalled" while it waits.
+  end: {arrive_radius_m: 0.30, stopped_speed_mps: 0.002, stopped_for_s: 5.0}
 
 reference:
   source: Mu et al., Sensors 2025, 25(19), 6127, Section 6.4, Figure 36 (multi-objective scenario 2)

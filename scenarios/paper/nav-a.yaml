@@ -1,7 +1,10 @@
 schema_version: 1
 name: nav-a
 description: >-
-  x
+  Close-range navigation (paper Fig. 26a; positions only in the figure). OUR CHOICE: start
+  (2.2, 0) facing up, fault low on the right wall at (3.0, 0.9), about 1.1 m away, so the
+  robot must turn right early and stop at the protection boundary facing the wall. No
+  obstacles.
 seed: 1
 
 world:

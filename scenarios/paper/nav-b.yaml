@@ -1,7 +1,9 @@
 schema_version: 1
 name: nav-b
 description: >-
-  x
+  Right-boundary navigation (Fig. 26b). OUR CHOICE: start in the middle of the bottom edge
+  (1.5, 0), fault on the right wall at (3.0, 1.8): the fault is on the right equipment and
+  the robot turns to face it, braking at the protection boundary. No obstacles.
 seed: 1
 
 world:

@@ -1,7 +1,13 @@
 schema_version: 1
 name: nav-c
 description: >-
-  x
+  Boundary-following navigation (Fig. 26c): the fault lies on the nearest equipment but
+  some way along it, so Table 1 suppresses the steering (delta_theta Large) and the robot
+  runs along the right wall's protection boundary before turning to face the fault. OUR
+  CHOICE: start (2.0, 0), fault (3.0, 2.3). Starting 0.5 m from the wall (x = 2.5) the
+  robot creeps into the protection zone at a shallow angle and ends 0.6-4 cm from the wall
+  (see README, 'what we could not meet'); at 1.0 m it follows the boundary as the paper
+  describes.
 seed: 1
 
 world:
@@ -11,7 +17,7 @@ world:
   protection_margin_m: 0.3
 
 fault:
-  position: {x: 3.0, y: 2.5}
+  position: {x: 3.0, y: 2.3}
   strength: 1.0
 
 sensing:
@@ -19,7 +25,7 @@ sensing:
 
 robot:
   profile: robocar-1-10
-  start: {x: 2.5, y: 0.0, heading_deg: 90}
+  start: {x: 2.0, y: 0.0, heading_deg: 90}
 
 controller:
   hierarchy: builtin:diagnostic_robot

@@ -1,7 +1,10 @@
 schema_version: 1
 name: nav-d
 description: >-
-  x
+  Top-boundary navigation (Fig. 26d): fault on the top wall right of straight ahead. OUR
+  CHOICE: start (1.5, 0), fault (2.2, 3.0) (13 deg right of ahead at the start; static-1
+  reuses it, where the paper's rightward avoidance 'considering the fault point direction'
+  needs the fault right of the obstacle). Also the base of the boundary sweep.
 seed: 1
 
 world:

@@ -1,7 +1,8 @@
 schema_version: 1
 name: nav-e
 description: >-
-  x
+  Left-boundary navigation (Fig. 26e). OUR CHOICE: start (1.5, 0), fault in the middle of
+  the left wall (0.0, 1.5): a 90-degree left turn to face the wall.
 seed: 1
 
 world:

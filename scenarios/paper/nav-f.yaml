@@ -1,7 +1,11 @@
 schema_version: 1
 name: nav-f
 description: >-
-  x
+  Left-boundary navigation (Fig. 26f): near the equipment with the fault not in the
+  direction of the nearest equipment, the robot keeps boundary following without
+  decelerating and stops near the fault. OUR CHOICE: start (1.2, 0), fault (0.0, 2.0) high
+  on the left wall. (Closer starts, 0.5-0.8 m from the wall, end either too close to the
+  wall or stopped 30-33 cm short: see README.)
 seed: 1
 
 world:
@@ -11,7 +15,7 @@ world:
   protection_margin_m: 0.3
 
 fault:
-  position: {x: 0.0, y: 2.3}
+  position: {x: 0.0, y: 2.0}
   strength: 1.0
 
 sensing:
@@ -19,7 +23,7 @@ sensing:
 
 robot:
   profile: robocar-1-10
-  start: {x: 0.5, y: 0.0, heading_deg: 90}
+  start: {x: 1.2, y: 0.0, heading_deg: 90}
 
 controller:
   hierarchy: builtin:diagnostic_robot

@@ -1,7 +1,9 @@
 schema_version: 1
 name: static-1
 description: >-
-  x
+  Static scenario 1 (Section 6.2, Fig. 27): as nav-d (fault (2.2, 3.0), our choice, see
+  nav-d), with a static circular obstacle of radius 0.2 m at (1.5, 1.5) (paper). The robot
+  avoids to the right, the side of the fault, then resumes navigation.
 seed: 1
 
 world:

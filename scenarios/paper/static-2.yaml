@@ -1,7 +1,10 @@
 schema_version: 1
 name: static-2
 description: >-
-  x
+  Static scenario 2 (Fig. 28), all positions from the paper: start (0.5, 0), fault (0.0,
+  2.5) on the left wall, static obstacle r 0.2 m at (0.5, 1.5) dead ahead. Near the
+  equipment (d_boundary Near) Table 3 avoids away from the equipment, i.e. to the right,
+  then the robot returns to the left wall.
 seed: 1
 
 world:

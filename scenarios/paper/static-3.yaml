@@ -1,7 +1,9 @@
 schema_version: 1
 name: static-3
 description: >-
-  x
+  Static scenario 3 (Fig. 29), positions from the paper: as static-2 with the obstacle at
+  (0.5, 2.8) (r 0.2 m, touching the top wall): it barely blocks the way, so the robot
+  should stay in navigation mode throughout and stop by the left wall near the fault.
 seed: 1
 
 world:
