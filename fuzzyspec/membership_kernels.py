@@ -193,13 +193,17 @@ def input_reader(terms: list[Term], period: float | None, copies: list[tuple[boo
             pieces.extend((s - shift, e - shift, slot, kind, shift, corner, width) for s, e, kind, corner, width in segments)
     cuts = sorted({-math.inf} | {p for piece in pieces for p in piece[:2] if math.isfinite(p)})
     bounds = list(zip(cuts, cuts[1:] + [math.inf]))
-    table = [tuple((slot, kind, shift, corner, width) for s, e, slot, kind, shift, corner, width in pieces if s <= lo and hi <= e)
+    table = [_interval_plan([piece[2:] for piece in pieces if piece[0] <= lo and hi <= piece[1]], len(terms))
              for lo, hi in bounds]
-    zeros = [0.0] * len(terms)
 
     def read(x: float) -> list[float]:
-        row = zeros[:]
-        for slot, kind, shift, corner, width in table[bisect_right(cuts, x) - 1]:
+        template, rises, falls, general = table[bisect_right(cuts, x) - 1]
+        row = template[:]
+        for slot, corner, width in rises:
+            row[slot] = (x - corner) / width
+        for slot, corner, width in falls:
+            row[slot] = (corner - x) / width
+        for slot, kind, shift, corner, width in general:
             if kind == _RISE:
                 v = ((x + shift) - corner) / width
             elif kind == _FALL:
@@ -211,3 +215,22 @@ def input_reader(terms: list[Term], period: float | None, copies: list[tuple[boo
         return row
 
     return read
+
+
+def _interval_plan(entries: list[tuple], n: int) -> tuple[list[float], list, list, list]:
+    """What one interval computes: a row with its plateaus set, the unshifted slopes of
+    terms seen once here (plain assignments), and the rest (wrapped copies, terms seen
+    twice), which take the largest value."""
+    seen = [slot for slot, *_ in entries]
+    template = [0.0] * n
+    rises, falls, general = [], [], []
+    for slot, kind, shift, corner, width in entries:
+        if seen.count(slot) > 1 or shift != 0.0:
+            general.append((slot, kind, shift, corner, width))
+        elif kind == _RISE:
+            rises.append((slot, corner, width))
+        elif kind == _FALL:
+            falls.append((slot, corner, width))
+        else:
+            template[slot] = 1.0
+    return template, rises, falls, general

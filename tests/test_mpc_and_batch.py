@@ -32,12 +32,15 @@ def test_mpc_goal_is_off_the_faults_wall_inside_the_cell():
     mpc = pytest.importorskip("fuzzy_diag.scenarios.mpc")
     w = short_world()
     gx, gy = mpc.goal_point(w)
+    assert w.fault[1] == w.height  # moving-2's fault is on the top wall
     assert (gx, gy) == pytest.approx((w.fault[0], w.fault[1] - mpc.GOAL_OFFSET_M))
 
 
 def test_batched_runs_give_the_same_outcomes_in_one_or_two_processes():
-    variants = batch.parameter_sweep(short_world(seconds=0.5), 3)
-    assert [v.fault[0] for v in variants] == pytest.approx([1.0, 1.5, 2.0])
+    base = short_world(seconds=0.5)
+    variants = batch.parameter_sweep(base, 3)
+    fx = base.fault[0]
+    assert [v.fault[0] for v in variants] == pytest.approx([min(max(fx + d, 0.2), base.width - 0.2) for d in (-0.5, 0, 0.5)])
     serial = batch.run_many(variants, workers=1)
     parallel = batch.run_many(variants, workers=2)
     assert serial == parallel
