@@ -26,7 +26,10 @@ if TYPE_CHECKING:  # pragma: no cover
 
 SPARSE_FROM_RULES = 32
 
-Reader = tuple[int, float, float, "float | None", Callable[[float], list[float]], int, int, tuple[int, ...]]
+# (position of the value, range min, range max, period or None, all degrees, the one
+#  term's kernel when there is one, rules free of this input, rules of each term)
+Reader = tuple[int, float, float, "float | None", Callable[[float], list[float]], "Callable[[float], float] | None",
+               int, tuple[int, ...]]
 
 
 class ScalarPath:
@@ -53,19 +56,18 @@ class ScalarPath:
         period = spec.circular.period if spec.circular else None
         copies = list(i.copies) if period is not None else [(False, False)] * len(i.terms)
         read = input_reader(list(i.terms), period, copies)
+        single = None
         if read is None:
             kernels = [scalar_kernel(t) for t in i.terms]
             if period is not None:
                 kernels = [wrapped_scalar_kernel(k, period, c) for k, c in zip(kernels, copies)]
             if len(kernels) == 1:
-                (only,) = kernels
-                read = lambda v: [only(v)]  # noqa: E731
-            else:
-                read = lambda v: [k(v) for k in kernels]  # noqa: E731
+                single = kernels[0]
+            read = lambda v: [k(v) for k in kernels]  # noqa: E731
         offset = self.tables.term_offsets[position]
         masks = self.tables.slot_rules[offset:offset + len(i.terms)]
-        return (self.expected.index(i.name), spec.range.min, spec.range.max, period, read,
-                self.tables.free_rules[position], offset, masks)
+        return (self.expected.index(i.name), spec.range.min, spec.range.max, period, read, single,
+                self.tables.free_rules[position], masks)
 
     # -- evaluate ----------------------------------------------------------------------
     def __call__(self, values: Mapping[str, float]) -> dict[str, float]:
@@ -110,19 +112,23 @@ class ScalarPath:
         """The flat membership vector and the bitmask of rules that can fire."""
         m: list[float] = []
         fired = self.all_rules
-        for position, lo, hi, period, read, free, offset, masks in self.readers:
+        sparse = self.sparse
+        for position, lo, hi, period, read, single, free, masks in self.readers:
             v = xs[position]
             if period is not None:
                 v = (v - lo) % period + lo
                 xs[position] = v
             elif v < lo or v > hi:
-                if self.clip_error:
-                    name = self.expected[position]
-                    raise EvaluationError(f"{self.fis.source}: {name} = {v:g} is outside its range [{lo:g}, {hi:g}]")
-                v = lo if v < lo else hi
+                v = self._clipped(position, v, lo, hi)
                 xs[position] = v
+            if single is not None:  # one term: no list to build
+                mu = single(v)
+                m.append(mu)
+                if sparse:
+                    fired &= free | masks[0] if mu > 0.0 else free
+                continue
             degrees = read(v)
-            if self.sparse:
+            if sparse:
                 possible = free
                 for mu, mask in zip(degrees, masks):
                     if mu > 0.0:
@@ -133,6 +139,12 @@ class ScalarPath:
             m.extend([_or(m, slots, self.probor) for slots in self.tables.or_slots])
         m.append(1.0)
         return m, fired
+
+    def _clipped(self, position: int, v: float, lo: float, hi: float) -> float:
+        if self.clip_error:
+            name = self.expected[position]
+            raise EvaluationError(f"{self.fis.source}: {name} = {v:g} is outside its range [{lo:g}, {hi:g}]")
+        return lo if v < lo else hi
 
 
 def _bits(mask: int) -> list[int]:
