@@ -42,8 +42,9 @@ class BatchPath:
         self.outputs = [fis.output_plan(name) for name in fis.output_names]
         per_point = max(len(tables.rule_slots), tables.n_slots)
         if fis.type == "mamdani":
-            # The closed-form centroids need a few dozen numbers a point; a sampled set, the universe.
-            per_point = max(per_point, 4 * max(8 if (p.exact or p.grid) else p.universe.size for p in self.outputs))
+            # The exact centroid holds a few arrays of (pieces × chunk); the gridded shortcut
+            # a few of (chunk,); a sampled set, (chunk × universe).
+            per_point = max(per_point, 4 * max(_mamdani_width(p) for p in self.outputs))
         self.chunk = int(min(max(_CHUNK_ELEMENTS // per_point, _MIN_CHUNK), _MAX_CHUNK))
 
     def __call__(self, x: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -89,3 +90,9 @@ class BatchPath:
         if self.weights is not None:
             s *= self.weights
         return s
+
+
+def _mamdani_width(plan) -> int:
+    if plan.exact is not None:
+        return 4 * plan.exact.n_pieces  # ~512-point chunks for 15 pieces: best measured
+    return 8 if plan.grid is not None else plan.universe.size

@@ -125,6 +125,7 @@ class ExactCentroid:
         self.n_terms = len(terms)
         self.product = implication == "product"
         self.intervals = elementary_intervals(list(terms.values()), lo, hi)
+        self.n_pieces = 8 * len(self.intervals)  # the sorted version's arrays per point, roughly
         if self.product:
             self._batch_tables()
         else:
@@ -148,6 +149,7 @@ class ExactCentroid:
             for p in pieces
         ]
         column = lambda values: np.array(values, dtype=float)[:, None]  # noqa: E731
+        self.n_pieces = len(pieces)
         self._piece_subset = np.array([where[p.subset] for p in pieces], dtype=np.intp)
         self._piece_sign = np.array([p.sign for p in pieces])
         self._piece_lo, self._piece_hi = column([p.lo for p in pieces]), column([p.hi for p in pieces])
@@ -155,6 +157,7 @@ class ExactCentroid:
         self._piece_inverse = column([1.0 / p.slope if p.slope != 0.0 else 0.0 for p in pieces])
         self._piece_at_lo = self._piece_slope * self._piece_lo + self._piece_intercept
         self._piece_at_hi = self._piece_slope * self._piece_hi + self._piece_intercept
+        self._piece_lo2, self._piece_hi2 = 2.0 * self._piece_lo, 2.0 * self._piece_hi
 
     def _pieces_scalar(self, alpha: Sequence[float]) -> float:
         levels = [alpha[s[0]] if len(s) == 1 else min([alpha[t] for t in s]) for s in self._subsets]
@@ -188,11 +191,21 @@ class ExactCentroid:
         f0 = np.minimum(a, self._piece_at_lo)
         f1 = np.minimum(a, self._piece_at_hi, out=a)
         h0, h1 = y - lo, hi - y
+        # The two trapezoids (lo, f0)–(y, fy)–(hi, f1), as four products and their weights.
+        t0, t1 = h0 * f0, h0 * fy
+        t2, t3 = h1 * fy, h1 * f1
+        area = t0 + t1
+        area += t2
+        area += t3
+        y2 = y + y
+        moment = t0 * (y + self._piece_lo2)
+        moment += t1 * (y2 + lo)
+        moment += t2 * (y2 + hi)
+        moment += t3 * (y + self._piece_hi2)
         # einsum, not a matrix product: BLAS would start threads for this tiny product,
         # which on a shared 2-core machine costs more than the sum itself.
-        area = np.einsum("p,pb->b", self._piece_sign, h0 * (f0 + fy) + h1 * (fy + f1))
-        moment = np.einsum("p,pb->b", self._piece_sign, h0 * (f0 * (2.0 * lo + y) + fy * (lo + 2.0 * y))
-                           + h1 * (fy * (2.0 * y + hi) + f1 * (y + 2.0 * hi)))
+        area = np.einsum("p,pb->b", self._piece_sign, area)
+        moment = np.einsum("p,pb->b", self._piece_sign, moment)
         with np.errstate(invalid="ignore", divide="ignore"):
             return np.where(area > 0.0, (moment / 6.0) / (area / 2.0), np.nan)
 
