@@ -30,6 +30,7 @@ from .reference_systems import MAMDANI_INPUTS, TS_TERMS, mamdani9, samples, ts21
 from .timing import seconds_once, seconds_per_call
 
 Echo = Callable[[str], None]
+PAPER_FUZZY_STEP_S, PAPER_MPC_STEP_S = 1.09e-3, 50.2e-3  # the paper's Section 6.3 timings (its own machine)
 
 
 @dataclasses.dataclass
@@ -201,31 +202,42 @@ def controller_steps(s: Settings, echo: Echo) -> dict[int, float]:
     for n in (0, 1, 3):
         p = dataclasses.replace(perception, obstacles=perception.obstacles[:n])
         result[n] = seconds_per_call(lambda: sim.controller.decide(p), repeats=s.repeats)
-        body.append([f"hierarchical fuzzy controller, {n} obstacle{'s' if n != 1 else ''}", us(result[n]), "–"])
+        body.append([f"hierarchical fuzzy controller, {n} obstacle{'s' if n != 1 else ''}", us(result[n]),
+                     f"paper's fuzzy step / this: {PAPER_FUZZY_STEP_S / result[n]:.1f}"])
     if s.mpc:
         mpc_step = _mpc_step_seconds(s)
         if mpc_step is not None:
-            body.append(["MPC baseline (bicycle model, horizon 10, 3 iterations), 3 obstacles",
-                         f"{mpc_step * 1e3:.2f} ms", f"{mpc_step / result[3]:,.0f}× our 3-obstacle step"])
+            body.append(["MPC baseline (bicycle model, horizon 10, 3 SLSQP iterations), 3 obstacles, closed loop",
+                         f"{mpc_step * 1e3:.2f} ms", f"this / our 3-obstacle fuzzy step: {mpc_step / result[3]:,.0f}"])
         else:
             body.append(["MPC baseline", "scipy not installed (`pip install 'fuzzy-diag[bench]'`)", "–"])
-    echo("\n**Controller step** (perceive excluded; the paper: fuzzy 1.09 ms, MPC 50.2 ms per step)\n")
+    echo(f"\n**Controller step** (perception excluded; the paper, on its machine: fuzzy {PAPER_FUZZY_STEP_S * 1e3:.2f} ms, "
+         f"MPC {PAPER_MPC_STEP_S * 1e3:.1f} ms, a ratio of {PAPER_MPC_STEP_S / PAPER_FUZZY_STEP_S:.0f})\n")
     echo(table(["controller", "per step", "ratio"], body))
     return result
 
 
-def _mpc_step_seconds(s: Settings) -> float | None:
+def _mpc_step_seconds(s: Settings, steps: int = 60) -> float | None:
+    """Median time of one MPC step over a closed-loop run in the 3-obstacle world."""
+    import statistics
+    import time
+
     try:
+        import scipy  # noqa: F401 - the MPC's optimiser
         from fuzzy_diag.scenarios import mpc, runner
     except ImportError:
         return None
     sim = runner.Simulation(benchmark_world(3))
-    try:
-        controller = mpc.MPCController.for_world(sim.world, sim.hierarchy)
-    except ImportError:
-        return None
-    p = sim.perceive()
-    return seconds_per_call(lambda: controller.decide(p), repeats=max(3, s.repeats // 2), target_s=0.3)
+    controller = mpc.MPCController.for_simulation(sim)
+    times = []
+    for k in range(1, steps + 1):
+        p = sim.perceive()
+        start = time.perf_counter()
+        command, _ = controller.decide(p)
+        times.append(time.perf_counter() - start)
+        sim.robot.step(command, sim.world.step)
+        sim.t = k * sim.world.step
+    return statistics.median(times)
 
 
 # -- 4. simulator -----------------------------------------------------------------------------
