@@ -168,9 +168,23 @@ class FuzzySystem:
         self._mamdani_tables = {o: self._mamdani_table(o) for o in self._universe}
         self._exact = {o: self._exact_centroid(o) for o in self._universe}
         self._exact = {o: e for o, e in self._exact.items() if e is not None}
+        self._compile_fast_paths()
+
+    def _compile_fast_paths(self) -> None:
         tables = build_rule_tables([len(i.terms) for i in self._inputs], self._clauses, self._weight_list)
         self._scalar_path = ScalarPath(self, tables)
         self._batch_path = BatchPath(self, tables)
+
+    # The fast paths are closures: they are rebuilt after unpickling, not pickled.
+    def __getstate__(self) -> dict:
+        state = dict(self.__dict__)
+        state.pop("_scalar_path", None)
+        state.pop("_batch_path", None)
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._compile_fast_paths()
 
     def __repr__(self) -> str:
         return f"FuzzySystem({self.name!r}, {self.type}, {len(self.rules)} rules, from {self.source})"

@@ -38,7 +38,7 @@ def parameter_sweep(world: World, copies: int) -> list[World]:
             for i, d in enumerate(offsets)]
 
 
-_HIERARCHIES: dict = {}  # per process: compiled rule files are reused across runs (they do not pickle)
+_HIERARCHIES: dict = {}  # per process: the rule files are compiled once, not sent with every run
 
 
 def run_one(world: World) -> Outcome:

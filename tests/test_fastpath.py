@@ -149,3 +149,12 @@ def test_rule_heavy_files_use_the_numpy_strengths_and_agree():
     fis = fuzzyspec.load(Path(__file__).parent.parent / "rulebases" / "dynamic_avoidance.yaml")
     assert len(fis.rules) > 64  # the numpy route of the scalar path
     test_every_rule_base_fast_paths_match_the_reference(Path(fis.source))
+
+
+def test_a_compiled_system_pickles_and_evaluates_the_same_after():
+    import pickle
+
+    fis = fuzzyspec.load(Path(__file__).parent.parent / "rulebases" / "necessity.yaml")
+    copy = pickle.loads(pickle.dumps(fis))
+    point = {"breached": 0.7, "trend": 20.0, "block": 10.0}
+    assert copy.evaluate(point) == fis.evaluate(point)
