@@ -141,9 +141,9 @@ def simpful_ts21() -> Peer | None:
     except ImportError:
         return None
     system = _sf_system(sf, TS_TERMS, ["AND_PRODUCT"])
-    for v in sorted(set(TS_TABLE.values())):
-        system.set_crisp_output_value(_steering_label(v), v, verbose=False)
     with contextlib.redirect_stdout(io.StringIO()):  # it announces the model type it detected
+        for v in sorted(set(TS_TABLE.values())):
+            system.set_crisp_output_value(_steering_label(v), v, verbose=False)
         system.add_rules([f"IF (theta IS {t}) AND (delta IS {d}) THEN (steering IS {_steering_label(v)})"
                           for (d, t), v in TS_TABLE.items()], verbose=False)
     return _sf_peer(sf, system, ["theta", "delta"], "steering",
