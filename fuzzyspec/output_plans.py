@@ -31,6 +31,14 @@ else:  # sum() compensates from 3.12 on, which would no longer match the batch p
 from .expressions import BoundExpression
 
 
+def _weighted_sum(w: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Σ_r w[r] c[r] over the rule axis, rule after rule (the scalar path's order), in one
+    pass without the (rules × points) product; ``c`` is (rules, 1) or (rules, points)."""
+    if c.shape[1] == 1:
+        return np.einsum("rb,r->b", w, c[:, 0])
+    return np.einsum("rb,rb->b", w, c)
+
+
 class TakagiSugenoPlan:
     def __init__(self, name: str, rows: list[int], consequents: list[BoundExpression], n_rules: int,
                  circular_period: float | None, clip: tuple[float, float] | None):
@@ -123,10 +131,10 @@ class TakagiSugenoPlan:
                 angles = self._consequents(np.array(self.constants)[:, None], env, w.shape[1]) * self.turn
                 sin = np.array(self.sin)[:, None] if not self.expressions else np.sin(angles)
                 cos = np.array(self.cos)[:, None] if not self.expressions else np.cos(angles)
-                value = np.arctan2((w * sin).sum(axis=0), (w * cos).sum(axis=0))
+                value = np.arctan2(_weighted_sum(w, sin), _weighted_sum(w, cos))
                 value /= self.turn
             else:
-                value = np.multiply(w, self._consequents(self.column, env, w.shape[1])).sum(axis=0)
+                value = _weighted_sum(w, self._consequents(self.column, env, w.shape[1]))
                 value /= total
         fired = total > 0.0
         if not fired.all():

@@ -158,3 +158,15 @@ def test_a_compiled_system_pickles_and_evaluates_the_same_after():
     copy = pickle.loads(pickle.dumps(fis))
     point = {"breached": 0.7, "trend": 20.0, "block": 10.0}
     assert copy.evaluate(point) == fis.evaluate(point)
+
+
+@pytest.mark.parametrize("name", ["navigation", "static_avoidance", "dynamic_avoidance"])
+def test_scalar_and_batch_fast_paths_give_the_same_bits(name):
+    # (Not for circular outputs: math.atan2 and numpy's arctan2 may differ in the last bit.)
+    fis = fuzzyspec.load(Path(__file__).parent.parent / "rulebases" / f"{name}.yaml")
+    x = random_points(fis, 300, seed=9)
+    batch = fis.evaluate(x)
+    for i in range(300):
+        point = fis.evaluate({k: float(v[i]) for k, v in x.items()})
+        for output in fis.output_names:
+            assert point[output] == batch[output][i]
