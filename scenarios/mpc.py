@@ -15,7 +15,8 @@ is told the robot's pose and the fault's position (an MPC needs a model and a go
 the fuzzy controller only hears the fault). The goal is the point GOAL_OFFSET_M in
 front of the fault, off its wall.
 
-Needs scipy (``pip install 'fuzzy-diag[mpc]'``).
+A scenario file selects it with ``controller: {hierarchy: ..., kind: mpc}`` (or
+``--set controller.kind=mpc``). Needs scipy (``pip install 'fuzzy-diag[mpc]'``).
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ from typing import Callable
 
 import numpy as np
 
-from .controller import Decision
+from .controller import Decision, ObstacleAssessment
 from .robot import Command, Robot
 from .sensing import Perception
 from .world import World
@@ -137,9 +138,14 @@ class MPCController:
         fx, fy = self._front(x, y, th)
         bearing = math.degrees(math.atan2(self.goal[1] - fy, self.goal[0] - fx) - th)
         bearing = (bearing + 180.0) % 360.0 - 180.0
+        # The fuzzy controller's per-obstacle quantities have no MPC meaning: NaN, but the
+        # obstacles are listed so that logs keep one column per obstacle.
+        nan = math.nan
+        assessments = tuple(ObstacleAssessment(o.name, o.speed > 0.0, o.clearance, OBSTACLE_CLEARANCE_M, nan,
+                                               math.degrees(o.bearing), nan, nan, nan, nan) for o in p.obstacles)
         return Decision(mode=MPC, theta_fault=bearing, theta_boundary=math.degrees(p.equipment.bearing),
                         d_boundary=p.equipment.boundary_distance, delta_theta=0.0, priority=None, necessity=0.0,
-                        assessments=(), steering_deg=math.degrees(delta), traction=a)
+                        assessments=assessments, steering_deg=math.degrees(delta), traction=a)
 
 
 def goal_point(world: World) -> tuple[float, float]:

@@ -20,8 +20,9 @@ from matplotlib.patches import Circle, Polygon  # noqa: E402
 from .controller import AVOID_DYNAMIC, AVOID_STATIC, NAVIGATION  # noqa: E402
 from .robot import footprint_of, RobotState  # noqa: E402
 
-MODE_COLOURS = {NAVIGATION: "tab:blue", AVOID_STATIC: "tab:red", AVOID_DYNAMIC: "tab:orange"}
-MODE_LABELS = {NAVIGATION: "navigation", AVOID_STATIC: "static avoidance", AVOID_DYNAMIC: "dynamic avoidance"}
+MODE_COLOURS = {NAVIGATION: "tab:blue", AVOID_STATIC: "tab:red", AVOID_DYNAMIC: "tab:orange", "mpc": "tab:gray"}
+MODE_LABELS = {NAVIGATION: "navigation", AVOID_STATIC: "static avoidance", AVOID_DYNAMIC: "dynamic avoidance",
+               "mpc": "MPC baseline"}  # "mpc": scenarios/mpc.py (controller kind mpc)
 OBSTACLE_COLOURS = ["tab:purple", "tab:green", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"]
 FOOTPRINT_EVERY_S = 3.0
 

@@ -73,6 +73,10 @@ class Simulation:
         self.hierarchy = hierarchy or load_hierarchy(world.hierarchy_path)
         check_protection_margin(world, self.hierarchy)
         self.controller = HierarchicalController(self.hierarchy)
+        if world.spec is not None and world.spec.controller.kind == "mpc":
+            from .mpc import MPCController  # scipy: only when asked for
+
+            self.controller = MPCController.for_simulation(self)
         self.robot = Robot.at_centre(world.profile, *world.start)
         self.rng = np.random.default_rng(world.seed)
         self.t = 0.0

@@ -126,6 +126,9 @@ class ObstacleSpec(_Strict):
 
 class ControllerSpec(_Strict):
     hierarchy: str = Field(min_length=1)
+    # `mpc`: the MPC baseline (scenarios/mpc.py; needs the mpc extra) drives the robot
+    # instead; the hierarchy still sets the protection margin the world is checked against.
+    kind: Literal["fuzzy", "mpc"] = "fuzzy"
 
 
 class EndSpec(_Strict):

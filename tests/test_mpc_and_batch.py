@@ -45,3 +45,14 @@ def test_batched_runs_give_the_same_outcomes_in_one_or_two_processes():
     parallel = batch.run_many(variants, workers=2)
     assert serial == parallel
     assert all(o.steps == 10 for o in serial)
+
+
+def test_a_scenario_file_can_ask_for_the_mpc_baseline():
+    pytest.importorskip("scipy")
+    w = dataclasses.replace(world.load_world(catalog.resolve("builtin:paper/moving-2"), ["controller.kind=mpc"]),
+                            time_limit=0.5)
+    result = runner.run(w)
+    assert {s.decision.mode for s in result.samples} == {"mpc"}
+    assert [a.name for a in result.samples[0].decision.assessments] == [o.name for o in w.obstacles]
+    default = world.load_world(catalog.resolve("builtin:paper/moving-2"))
+    assert default.spec.controller.kind == "fuzzy"
