@@ -138,7 +138,7 @@ def reference_systems(s: Settings, echo: Echo) -> dict[str, list[Entry]]:
             vs_batch = times(e.per_second / fastest_batch) if fastest_batch else "–"
             err = "–" if e.error is None else ("0" if e.error == 0 else f"{e.error:.1e}")
             body.append([e.engine, us(e.one_s), vs_one, f"{rate(e.per_second)} (n={e.batch_n:,})", vs_batch, err])
-        header = ["engine", "one evaluation", "vs fastest peer", "batch", "vs fastest peer", "max |Δ| to exact"]
+        header = ["engine", "one evaluation", "vs fastest peer", "batch", "vs fastest peer", "max error vs exact"]
         with_error = any(e.error is not None for e in rows)
         echo(table(header if with_error else header[:-1], body if with_error else [r[:-1] for r in body]))
     return results
