@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from typing import Callable, Mapping
 
-from .expressions import Binary, Call, Name, Node, Number, Unary
+from .expressions import Binary, Name, Node, Number, Unary
 
 FloatKernel = Callable[[Mapping[str, float]], float]
 
