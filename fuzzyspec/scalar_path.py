@@ -50,6 +50,12 @@ class ScalarPath:
                                             None if tables.unweighted else list(tables.weights))
         self.outputs = [fis.output_plan(name) for name in fis.output_names]
         self.needs_env = any(plan.expressions for plan in self.outputs)
+        # Every input a single term on a plain range (the microphone ring's shape): the
+        # memberships are two list comprehensions instead of a loop over the inputs.
+        if not self.sparse and all(r[5] is not None and r[3] is None for r in self.readers):
+            self._bounds = [(r[1], r[2]) for r in self.readers]
+            self._kernels = [r[5] for r in self.readers]
+            self._memberships = self._single_term_memberships  # type: ignore[method-assign]
 
     def _reader(self, position: int, i) -> Reader:
         spec = i.spec
@@ -139,6 +145,18 @@ class ScalarPath:
             m.extend([_or(m, slots, self.probor) for slots in self.tables.or_slots])
         m.append(1.0)
         return m, fired
+
+    def _single_term_memberships(self, xs: list[float]) -> tuple[list[float], int]:
+        n = len(self._bounds)
+        used = [lo if v < lo else (hi if v > hi else v) for v, (lo, hi) in zip(xs, self._bounds)]
+        if used != xs[:n]:
+            for position, (v, (lo, hi)) in enumerate(zip(xs, self._bounds)):
+                if v < lo or v > hi:
+                    self._clipped(position, v, lo, hi)  # raises if the file says error
+            xs[:n] = used
+        m = [kernel(v) for kernel, v in zip(self._kernels, used)]
+        m.append(1.0)
+        return m, self.all_rules
 
     def _clipped(self, position: int, v: float, lo: float, hi: float) -> float:
         if self.clip_error:

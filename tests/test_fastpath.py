@@ -170,3 +170,28 @@ def test_scalar_and_batch_fast_paths_give_the_same_bits(name):
         point = fis.evaluate({k: float(v[i]) for k, v in x.items()})
         for output in fis.output_names:
             assert point[output] == batch[output][i]
+
+
+SINGLE_TERMS = """
+schema_version: 1
+name: ring
+type: takagi_sugeno
+on_out_of_range: RANGE
+inputs:
+  a: {range: {min: 0, max: 1}, terms: {heard: {shape: power, zero: 0, one: 1, exponent: 2}}}
+  b: {range: {min: 0, max: 1}, terms: {heard: {shape: triangle, a: 0, b: 1, c: 2}}}
+outputs:
+  y: {}
+rules:
+  - {if: {a: heard}, then: {y: 10}}
+  - {if: {b: heard}, then: {y: -5}}
+"""
+
+
+def test_single_term_inputs_clip_or_refuse_like_the_reference():
+    clip = fuzzyspec.loads(SINGLE_TERMS.replace("RANGE", "clip"))
+    for point in ({"a": 1.5, "b": -0.2}, {"a": -1.0, "b": 0.5}, {"a": 0.3, "b": 2.0}):
+        assert clip.evaluate(point)["y"] == pytest.approx(clip.evaluate_reference(point)["y"], abs=1e-12)
+    refuse = fuzzyspec.loads(SINGLE_TERMS.replace("RANGE", "error"))
+    with pytest.raises(EvaluationError, match="b = 1.5 is outside its range"):
+        refuse.evaluate({"a": 0.5, "b": 1.5})
