@@ -74,7 +74,7 @@ class Unary:
     operand: "Node"
 
     def text(self) -> str:
-        return f"{self.op}{_wrap(self.operand)}"
+        return f"{self.op}{_parenthesised(self.operand)}"
 
 
 @dataclass(frozen=True)
@@ -84,7 +84,7 @@ class Binary:
     right: "Node"
 
     def text(self) -> str:
-        return f"{_wrap(self.left)} {self.op} {_wrap(self.right)}"
+        return f"{_parenthesised(self.left)} {self.op} {_parenthesised(self.right)}"
 
 
 @dataclass(frozen=True)
@@ -99,7 +99,7 @@ class Call:
 Node = Union[Number, Name, Unary, Binary, Call]
 
 
-def _wrap(node: Node) -> str:
+def _parenthesised(node: Node) -> str:
     return f"({node.text()})" if isinstance(node, Binary) else node.text()
 
 

@@ -214,6 +214,9 @@ def _output_block(fis: FuzzySystem, name: str, terms: _OutputTerms, refusals: Re
     else:
         method = spec.defuzzifier.method if spec.defuzzifier else "centroid"
         resolution = spec.defuzzifier.resolution if spec.defuzzifier else 1001
+        if spec.defuzzifier is not None and getattr(spec.defuzzifier, "exact", False):
+            # fuzzylite has no closed-form centroid: say so rather than drop it silently.
+            lines.append(f"  # fuzzy-diag: exact centroid in the source; fuzzylite integrates on {resolution - 1} cells")
         lines += ["  lock-range: false", f"  aggregation: {_AGGREGATION[fis.spec.operators.aggregation]}",
                   f"  defuzzifier: {_DEFUZZIFIER[method]} {resolution - 1}"]
     lines += [f"  default: {default}", f"  lock-previous: {'true' if policy.action == 'hold' else 'false'}"]
