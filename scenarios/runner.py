@@ -27,7 +27,7 @@ import numpy as np
 from fuzzyspec.errors import Location, SpecError
 
 from . import sensing
-from .controller import NAVIGATION, Decision, HierarchicalController
+from .controller import AVOID_DYNAMIC, AVOID_STATIC, Decision, HierarchicalController
 from .hierarchy import Hierarchy, load_hierarchy
 from .robot import Robot
 from .world import World
@@ -196,7 +196,8 @@ def metrics_of(r: RunResult) -> dict:
         "steps": r.steps,
         "mode_switches": r.mode_switches,
         "time_in_mode_s": time_in,
-        "avoidance_triggered": any(m != NAVIGATION for m in modes),
+        # The fuzzy controller's avoidance modes only: an MPC run logs every step as "mpc".
+        "avoidance_triggered": any(m in (AVOID_STATIC, AVOID_DYNAMIC) for m in modes),
         "final_pose": {"x": cx, "y": cy, "heading_deg": math.degrees(r.robot.state.heading),
                        "speed_mps": r.robot.state.speed},
         "reference": r.world.reference,

@@ -53,6 +53,7 @@ def test_a_scenario_file_can_ask_for_the_mpc_baseline():
                             time_limit=0.5)
     result = runner.run(w)
     assert {s.decision.mode for s in result.samples} == {"mpc"}
+    assert result.metrics["avoidance_triggered"] is False  # "mpc" is not a fuzzy avoidance mode
     assert [a.name for a in result.samples[0].decision.assessments] == [o.name for o in w.obstacles]
     default = world.load_world(catalog.resolve("builtin:paper/moving-2"))
     assert default.spec.controller.kind == "fuzzy"
