@@ -28,11 +28,16 @@ class Rectangle:
 
     def corners(self) -> np.ndarray:
         """The four corners, counter-clockwise from front-left, shape (4, 2)."""
+        return np.array(self.corner_points())
+
+    def corner_points(self) -> list[Point]:
+        """The four corners as plain tuples (no numpy: this is on every step's path)."""
         c, s = math.cos(self.heading), math.sin(self.heading)
         hl, hw = self.length / 2.0, self.width / 2.0
-        local = np.array([[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]])
-        rot = np.array([[c, -s], [s, c]])
-        return local @ rot.T + np.array([self.cx, self.cy])
+        return [
+            (self.cx + lx * c - ly * s, self.cy + lx * s + ly * c)
+            for lx, ly in ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw))
+        ]
 
     def to_local(self, px: float, py: float) -> Point:
         """A world point in the rectangle's own frame (x along the heading)."""
@@ -94,15 +99,14 @@ def rectangle_segment_clearance(rect: Rectangle, a: Point, b: Point) -> float:
     deepest segment point inside it (a wall end poking in) or 0 for a pure crossing —
     enough for "did it collide" and for reporting how close it came.
     """
-    corners = [tuple(c) for c in rect.corners()]
-    edges = list(zip(corners, corners[1:] + corners[:1]))
-    inside_depth = min(point_rectangle_distance(*a, rect), point_rectangle_distance(*b, rect))
-    if inside_depth <= 0.0:
-        return inside_depth
+    corners = rect.corner_points()
+    end_gap = min(point_rectangle_distance(*a, rect), point_rectangle_distance(*b, rect))
+    if end_gap <= 0.0:
+        return end_gap  # a wall end inside the rectangle: minus its depth
+    edges = zip(corners, corners[1:] + corners[:1])
     if any(_segments_intersect(p, q, a, b) for p, q in edges):
         return 0.0
     corner_gap = min(point_segment_distance(cx, cy, a, b) for cx, cy in corners)
-    end_gap = min(point_rectangle_distance(*a, rect), point_rectangle_distance(*b, rect))
     return min(corner_gap, end_gap)
 
 
