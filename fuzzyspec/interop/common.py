@@ -313,3 +313,15 @@ def _is_shift(piece: dict[str, Any], term: dict[str, Any], period: float) -> boo
         return False
     offsets = {float(term[k]) - float(piece[k]) for k in term if k not in ("shape", "sigma", "level", "exponent")}
     return len(offsets) == 1 and math.isclose(abs(offsets.pop()), period)
+
+
+def constant_label(fis: FuzzySystem, value: float) -> str:
+    """A constant's name for a consequent value (``L3``, ``neg_L3``), else ``c_<value>``."""
+    for name, v in fis.constants.items():
+        if v == value:
+            return name
+    for name, v in fis.constants.items():
+        if v == -value and value != 0:
+            return f"neg_{name}"
+    text = number(value).replace("-", "neg_").replace(".", "_")
+    return f"c_{text}"

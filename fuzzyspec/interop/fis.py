@@ -48,7 +48,7 @@ from ..inference import FuzzySystem
 from ..rules import Rule
 from ..terms import Constant, Gaussian, LeftShoulder, RightShoulder, Singleton, Term, Trapezoid, Triangle
 from . import common
-from .common import ANNOTATION, ExportInput, Refusals, number
+from .common import ANNOTATION, ExportInput, Refusals, constant_label, number
 
 _AND = {"product": "prod", "min": "min"}
 _OR = {"max": "max", "probor": "probor"}
@@ -177,7 +177,7 @@ class _Output:
             return self._index[consequent]
         if consequent.constant_value is not None:
             value = consequent.constant_value
-            text, label = f"'constant',[{number(value)}]", _constant_label(self.fis, value)
+            text, label = f"'constant',[{number(value)}]", constant_label(self.fis, value)
         else:
             coefficients = affine(consequent.node)
             unknown = set(coefficients or {}) - set(self.inputs) - {""}
@@ -241,16 +241,6 @@ class _Output:
 def _span(values: list[float]) -> tuple[float, float]:
     lo, hi = min(values), max(values)
     return (lo, hi) if lo < hi else (lo - 1.0, hi + 1.0)
-
-
-def _constant_label(fis: FuzzySystem, value: float) -> str:
-    for name, v in fis.constants.items():
-        if v == value:
-            return name
-    for name, v in fis.constants.items():
-        if v == -value and value != 0:
-            return f"neg_{name}"
-    return "c_" + number(value).replace("-", "neg_").replace(".", "_")
 
 
 def affine(node: Node) -> dict[str, float] | None:

@@ -44,7 +44,7 @@ from ..expressions import Binary, Call, Name, Node, Number, Unary
 from ..inference import FuzzySystem
 from ..terms import Constant, Gaussian, LeftShoulder, RightShoulder, Singleton, Term, Trapezoid, Triangle
 from . import common
-from .common import ANNOTATION, ExportInput, Refusals, number
+from .common import ANNOTATION, ExportInput, Refusals, constant_label, number
 
 _AND = {"product": "AlgebraicProduct", "min": "Minimum"}
 _OR = {"max": "Maximum", "probor": "AlgebraicSum"}
@@ -142,18 +142,6 @@ class _OutputTerms:
         return self._by_text[text]
 
 
-def _constant_name(fis: FuzzySystem, value: float) -> str:
-    """A constant's name for a consequent value (``L3``, ``neg_L3``), else ``c_<value>``."""
-    for name, v in fis.constants.items():
-        if v == value:
-            return name
-    for name, v in fis.constants.items():
-        if v == -value and value != 0:
-            return f"neg_{name}"
-    text = number(value).replace("-", "neg_").replace(".", "_")
-    return f"c_{text}"
-
-
 def _rule_text(fis: FuzzySystem, k: int, inputs: dict[str, ExportInput], outputs: dict[str, _OutputTerms], refusals: Refusals) -> str:
     rule = fis.rules[k]
     if not rule.clauses:
@@ -176,7 +164,7 @@ def _rule_text(fis: FuzzySystem, k: int, inputs: dict[str, ExportInput], outputs
             continue
         if consequent.constant_value is not None:
             value = consequent.constant_value
-            term = outputs[output].name_for(f"Constant {number(value)}", _constant_name(fis, value))
+            term = outputs[output].name_for(f"Constant {number(value)}", constant_label(fis, value))
         else:
             try:
                 text = formula(consequent.node)
