@@ -118,8 +118,7 @@ def _plots():
 @app.command()
 @friendly
 def validate(files: list[str] = typer.Argument(..., help="Rule, hierarchy or scenario files (paths or builtin:NAME).")) -> None:
-    """Check rule files, controller hierarchies and scenario files: one line per file,
-    every problem as file:line:column."""
+    """Check rule files, controller hierarchies and scenarios; every problem as file:line:column."""
     problems: list[str] = []
     for reference in files:
         try:
