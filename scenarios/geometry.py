@@ -100,6 +100,13 @@ def rectangle_segment_clearance(rect: Rectangle, a: Point, b: Point) -> float:
     enough for "did it collide" and for reporting how close it came.
     """
     corners = rect.corner_points()
+    gap = _axis_aligned_gap(corners, a, b)
+    return gap if gap is not None else general_rectangle_segment_clearance(rect, a, b, corners)
+
+
+def general_rectangle_segment_clearance(rect: Rectangle, a: Point, b: Point, corners: list[Point] | None = None) -> float:
+    """:func:`rectangle_segment_clearance` for any segment, without the wall shortcut."""
+    corners = corners or rect.corner_points()
     end_gap = min(point_rectangle_distance(*a, rect), point_rectangle_distance(*b, rect))
     if end_gap <= 0.0:
         return end_gap  # a wall end inside the rectangle: minus its depth
@@ -108,6 +115,24 @@ def rectangle_segment_clearance(rect: Rectangle, a: Point, b: Point) -> float:
         return 0.0
     corner_gap = min(point_segment_distance(cx, cy, a, b) for cx, cy in corners)
     return min(corner_gap, end_gap)
+
+
+def _axis_aligned_gap(corners: list[Point], a: Point, b: Point) -> float | None:
+    """The same gap in closed form for the cell's walls: a vertical or horizontal segment
+    whose extent covers the whole rectangle (every corner projects onto it). The nearest
+    rectangle point to such a line is a corner, and a segment end, lying beyond the
+    rectangle along the line, is no nearer. None when the shortcut does not apply."""
+    for along, across in ((1, 0), (0, 1)):  # vertical wall (x fixed), then horizontal
+        if a[across] != b[across]:
+            continue
+        lo, hi = sorted((a[along], b[along]))
+        if not all(lo <= c[along] <= hi for c in corners):
+            return None
+        offsets = [c[across] - a[across] for c in corners]
+        if min(offsets) <= 0.0 <= max(offsets):
+            return 0.0  # the wall passes through (or touches) the rectangle
+        return min(abs(o) for o in offsets)
+    return None
 
 
 def circle_segment_clearance(cx: float, cy: float, radius: float, a: Point, b: Point) -> float:

@@ -157,3 +157,16 @@ def test_literal_weighted_mean_fails_behind_the_robot():
     """TABLES.md GAP: the paper's plain mean reads a source straight behind as roughly ahead."""
     system = _azimuth_system("fault_azimuth_literal.yaml")
     assert abs(_estimated_azimuth(system, 180.0, 1.0)) < 45.0
+
+
+def test_wall_clearance_shortcut_agrees_with_the_general_computation():
+    """Axis-aligned walls take a closed-form path; random poses must give the general answer."""
+    import random
+
+    rng = random.Random(3)
+    walls = [((0.0, 0.0), (0.0, 3.0)), ((0.0, 3.0), (3.0, 3.0)), ((3.0, 3.0), (3.0, 0.0)), ((1.0, 0.5), (1.0, 1.0))]
+    for _ in range(4000):
+        rect = Rectangle(rng.uniform(-0.3, 3.3), rng.uniform(-0.3, 3.3), rng.uniform(-math.pi, math.pi), 0.429, 0.19)
+        for a, b in walls:
+            assert geometry.rectangle_segment_clearance(rect, a, b) == pytest.approx(
+                geometry.general_rectangle_segment_clearance(rect, a, b), abs=1e-12)
