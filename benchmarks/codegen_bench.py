@@ -117,7 +117,6 @@ def controller_bench(n_obstacles: int, precision: str, repeats: int) -> tuple[fl
     """``step`` over perceptions of the 3-obstacle benchmark world (the bench's controller-step world)."""
     from fuzzy_diag.scenarios import runner
     from fuzzy_diag.scenarios.codegen_controller import generate_controller
-    from fuzzy_diag.scenarios.sensing import MICROPHONES
 
     from .suite import benchmark_world
 
@@ -130,16 +129,9 @@ def controller_bench(n_obstacles: int, precision: str, repeats: int) -> tuple[fl
         sim.robot.step(command, sim.world.step)
         sim.t = (k + 1) * sim.world.step
     code = generate_controller(sim.hierarchy, prefix="dr", precision=precision)  # type: ignore[arg-type]
-    n = Numbers(precision)  # type: ignore[arg-type]
     rows = Code().open(f"static const dr_perception points[{len(perceptions)}] =")
     for p in perceptions:
-        obstacles = ", ".join("{ " + ", ".join([n.literal(o.velocity[0]), n.literal(o.velocity[1]), n.literal(o.centre_distance),
-                                                n.literal(o.clearance), n.literal(o.bearing)]) + f", {k} }}"
-                              for k, o in enumerate(p.obstacles)) or "{ " + ", ".join([n.literal(0)] * 5) + ", 0 }"
-        rows("{ " + ", ".join([n.literal(p.heading), n.literal(p.velocity[0]), n.literal(p.velocity[1]),
-                               "{ " + ", ".join(n.literal(p.intensities[m]) for m in MICROPHONES) + " }",
-                               n.literal(p.equipment.bearing), n.literal(p.equipment.boundary_distance),
-                               str(len(p.obstacles)), "{ " + obstacles + " }"]) + " },")
+        rows(_perception(p, Numbers(precision)) + ",")  # type: ignore[arg-type]
     rows.close(";")
     main = _MAIN.format(includes='#include "dr.h"', data="\n".join(rows.lines) + "\nstatic dr_state state;\n"
                         "static dr_decision decision;\nstatic volatile double sink;", n=len(perceptions),
@@ -147,6 +139,27 @@ def controller_bench(n_obstacles: int, precision: str, repeats: int) -> tuple[fl
                         setup="dr_init(&state);")
     sources = dict(code.files, **{"bench.c": main})
     return _run(sources, repeats), sources
+
+
+def _perception(p, n: Numbers) -> str:
+    """One sensing.Perception as a dr_perception initialiser (designated: field order free)."""
+    from fuzzy_diag.scenarios.sensing import MICROPHONES
+
+    def fields(**values: object) -> str:
+        return "{ " + ", ".join(f".{k} = {v if isinstance(v, str) else n.literal(v)}" for k, v in values.items()) + " }"
+
+    rank = {name: k for k, name in enumerate(sorted(o.name for o in p.obstacles))}
+    walls = [fields(distance=w.distance, bearing=w.bearing) for w in p.equipment.walls]
+    obstacles = [fields(velocity_x=o.velocity[0], velocity_y=o.velocity[1], position_x=o.position[0],
+                        position_y=o.position[1], radius=o.radius, centre_distance=o.centre_distance,
+                        clearance=o.clearance, bearing=o.bearing, id=str(rank[o.name])) for o in p.obstacles]
+    return fields(t=p.t, centre_x=p.centre[0], centre_y=p.centre[1], length=p.footprint[0], width=p.footprint[1],
+                  heading=p.heading, velocity_x=p.velocity[0], velocity_y=p.velocity[1],
+                  intensity="{ " + ", ".join(n.literal(p.intensities[m]) for m in MICROPHONES) + " }",
+                  equipment_distance=p.equipment.distance, equipment_bearing=p.equipment.bearing,
+                  boundary_distance=p.equipment.boundary_distance, n_walls=str(len(walls)),
+                  wall="{ " + (", ".join(walls) or "{ 0 }") + " }", n_obstacles=str(len(obstacles)),
+                  obstacle="{ " + (", ".join(obstacles) or "{ 0 }") + " }")
 
 
 def measure(repeats: int, python_ts: float | None, python_mamdani: float | None,

@@ -6,7 +6,8 @@ description: >-
   safety-boundary parameters and the equipment protection margin. Loop: fault azimuth
   from the microphone ring; per obstacle breached level, trend, block -> urgency; the
   most urgent obstacle -> necessity; necessity >= avoid_threshold -> static or dynamic
-  avoidance (by whether that obstacle moves), otherwise navigation.
+  avoidance (by whether that obstacle moves), otherwise navigation; the chosen command then
+  passes equipment protection (a cap on traction inside the protection boundary).
 
 rulebases:                         # paths relative to this file
   fault_azimuth: fault_azimuth.yaml            # circular mean; fault_azimuth_literal.yaml is the paper's literal form, not used
@@ -15,10 +16,52 @@ rulebases:                         # paths relative to this file
   dynamic_avoidance: dynamic_avoidance.yaml    # Tables 5, 6, 7 (7 designed here)
   necessity: necessity.yaml                    # Table 8
   urgency: urgency.yaml                        # Table 9
+  equipment_protection: equipment_protection.yaml   # the last stage of every step (issue 10, our design): inside the protection boundary, facing the equipment, the traction is capped at a brake
 
 switching:
   avoid_threshold: 0.5             # T_avoid (paper Section 5.1): between the Med (1/3) and High (2/3) necessity centroids
   moving_speed_threshold_mps: 0.01 # slower than 1 cm/s (a tenth of the robot's speed) counts as static: the paper does not say
+  # Hysteresis (issue 10, our design; the paper switches on T_avoid alone). On generated
+  # worlds the necessity sat on 0.5 while the robot passed an obstacle and the command
+  # flipped between navigation's and avoidance's every step (failure 7).
+  release_threshold: 0.4           # leave avoidance only below 0.4: below the midpoint between Med (1/3) and T_avoid
+  min_dwell_s: 1.0                 # and not before 1 s in avoidance (20 steps; a full-lock turn of ~12 deg at 0.05 m/s); entering avoidance is never delayed
+
+moving_obstacles:
+  # Issue 10, our design. The paper's block angle (Table 8) asks whether the obstacle lies
+  # toward the fault; a moving obstacle crossing the robot's path from the side is then
+  # NoBlock, necessity stays Med and the robot drove on into its path (failure 5). For a
+  # moving obstacle "block" is here whether its motion relative to the robot is a
+  # collision course: wrap(trend + 180), 0 = straight at the robot (preprocessing.py).
+  block: collision_course          # or fault_direction (the paper's, for every obstacle)
+  # Trend, block and dodge judge the obstacle's motion relative to the robot's INTENDED
+  # motion (its heading at v_max), not its velocity now (the paper's v_rel). Why: a robot
+  # braking behind a slow obstacle matched its speed, the relative velocity shrank to
+  # nothing, its direction (trend) turned at random and the mode flipped between
+  # avoidance and navigation every few steps (57 switches in one generated world). "Will
+  # it hit me if I carry on" is the question; for a still obstacle it is exactly the
+  # paper's static trend wrap(180 - theta_obs). R_safe_dyn keeps the paper's v_rel.
+  relative_to: intended_motion     # or current_motion
+  # The way out of a moving obstacle's path (theta_dodge, dynamic_avoidance.yaml): move
+  # perpendicular to its relative motion, to the side of its path the robot is on. Within
+  # 0.10 m of that path either side is as short and the side is chosen: away from
+  # equipment when the protection boundary is within 0.45 m (the Near set), else the side
+  # that keeps the robot moving forward, else the fault's side, else left; once chosen it
+  # is kept until the robot is back in navigation (chosen afresh every step it flipped
+  # with the robot's heading, and the steering with it).
+  # Carry on, or stop? Each gives the obstacle a straight path relative to the robot;
+  # predicted over the next 10 s (the robot holding its heading, at v_max or standing) the
+  # least gap between footprint and obstacle decides: carry on if that keeps 0.10 m (the
+  # 5 cm goal and 5 cm for the turn and the sensing), else stop if that does (the way out
+  # is behind: brake and let it pass), or if standing would not be touched at all and
+  # leaves more than carrying on; else carry on and get out of its path (a robot that
+  # stopped where standing still was a predicted contact was hit standing). A robot carrying on
+  # beside an obstacle that crossed from the side as fast as the robot advanced was hit;
+  # one turning toward the side an obstacle was crossing to was hit (generated worlds).
+  dodge_clearance_m: 0.10
+  dodge_horizon_s: 10.0
+  dodge_tie_m: 0.10
+  dodge_wall_near_m: 0.45
 
 safety_boundary:
   # R_safe_sta = v_max^2 / (2 a_max) + v_max * t_delay + eps_sensor
@@ -41,6 +84,13 @@ safety_boundary:
 
 equipment:
   protection_margin_m: 0.3   # paper Section 3.3.1 (2): the protection boundary is 0.3 m in front of the equipment
+  # theta_boundary in a corner (issue 10, our design): the paper's bearing of the single
+  # nearest equipment point jumps by 90 deg on a corner's bisector, and a robot turning
+  # away from "the" wall there turned toward the other one and was trapped (generated
+  # worlds). Each wall's direction is weighted by exp(-(d - d_min) / 0.15 m): on the
+  # bisector theta_boundary points into the corner; a wall 0.45 m farther than the
+  # nearest weighs 5 %. 0 gives the paper's definition.
+  bearing_blend_m: 0.15
 
 notes: >-
   Why R_safe_sta = 0.40 m: turning at the avoidance level L3 = 20 deg (R = 0.69 m at the

@@ -49,6 +49,20 @@ constants:
   DT_M: {value: 40.0, unit: deg, note: "M peak 40 deg. Lowered with DT_L so that Large (creep on at P1, steering suppressed) holds down to ~65 deg (issue 5 tuning: was 50.0)"}
   DT_L: {value: 65.0, unit: deg, note: "L fully true from 65 deg (still 1 at 90, the paper's 'not on the nearest equipment'). Was 90: along the boundary with the fault ahead on the same wall (delta_theta 70-80) the M share braked the robot to a stop 1 m short (nav-c, nav-f stalled); 65 keeps boundary following going, as the paper describes for Fig. 26c/f (issue 5 tuning: was 90.0)"}
 
+  # --- theta_boundary breakpoints (deg, bearing of the nearest equipment point, robot
+  # frame; issue 10). The paper uses theta_boundary only through delta_theta; on worlds
+  # nobody tuned for, the robot met a wall at an angle with delta_theta Large (the fault
+  # elsewhere), steered toward the fault at the suppressed levels and crept on into the
+  # equipment (issue 10, failure 1). Whether the equipment is AHEAD decides whether
+  # boundary following is possible at all, so it is an input here. ---------------------
+  TB_FRONT: {value: 60.0, unit: deg, note: "Front fully true within 60 deg of straight ahead: moving forward closes on the equipment at >= cos 60 = half the speed (issue 10). Narrower (45/75) let robots meet walls at 60-75 deg with the paper's suppressed steering: 86 % instead of 97 % arrivals on tuning worlds"}
+  TB_SIDE: {value: 90.0, unit: deg, note: "Front false from 90 deg: abeam or behind, moving forward no longer closes on the equipment; Left/Right peak here (issue 10)"}
+  TB_BACK: {value: 120.0, unit: deg, note: "Back fully true beyond 120 deg (issue 10)"}
+  D_REACH: {value: 0.9, unit: m, note: "a full-lock U-turn (rear-axle radius 0.5 m, outer front corner 0.69 m from the turn centre) sweeps about 1.2 m to the side it turns to: with the protection boundary within 0.9 m the equipment is within reach of that turn (issue 10)"}
+  D_OPEN: {value: 1.3, unit: m, note: "beyond 1.3 m from the protection boundary a U-turn toward the fault cannot reach the equipment (issue 10)"}
+  BEHIND_SPAN_DEG: {value: 30.0, unit: deg, note: "how far past 90 deg the fault must lie before the equipment side decides the turn: fully from 120 deg (issue 10)"}
+  TIE_DEG: {value: 3.0, unit: deg, note: "equipment within 3 deg of dead ahead: turning either way away from it is as good, so the tie goes to the side of the fault (issue 10)"}
+
 inputs:
   theta_fault:
     unit: deg
@@ -92,6 +106,18 @@ inputs:
       M:  {shape: triangle, a: D_N, b: D_M, c: D_F}            # 0.10 / 0.45 / 0.65 m
       F:  {shape: right_shoulder, a: D_M, b: D_F}              # 0 below 0.45 m, 1 from 0.65 m
 
+  theta_boundary:
+    unit: deg
+    range: {min: -180, max: 180}
+    circular: {period: 360}
+    # Where the nearest equipment lies (issue 10): Front (moving forward closes on it),
+    # Left / Right (abeam: boundary following), Back. A circular Ruspini partition.
+    terms:
+      Front: {shape: trapezoid, a: -TB_SIDE, b: -TB_FRONT, c: TB_FRONT, d: TB_SIDE}
+      Left:  {shape: triangle, a: TB_FRONT, b: TB_SIDE, c: TB_BACK}
+      Right: {shape: triangle, a: -TB_BACK, b: -TB_SIDE, c: -TB_FRONT}
+      Back:  {shape: trapezoid, a: TB_SIDE, b: TB_BACK, c: 240, d: 270}   # 240 = -120, 270 = -90 once wrapped
+
 outputs:
   steering:
     unit: deg
@@ -101,16 +127,43 @@ outputs:
     range: {min: -0.2, max: 0.1}       # N4 .. P6
 
 tables:
+  # Table 1 is the paper's for a fault in the front half (columns Z to MN). One departure
+  # (issue 10), in the two tables "fault behind" below: the paper turns at L3 / L5 / L6
+  # by delta_theta, toward the fault. On generated worlds a half-lock turn met side walls
+  # that a full-lock turn would have cleared (failure 3), and a full turn toward a fault
+  # behind the robot on the side of a wall within reach turns into that wall. Behind,
+  # both ways round reach the fault, so: always L6; within turning reach of the
+  # equipment away from it (toward the fault when the equipment is behind); beyond
+  # reach toward the fault. Near the equipment, equipment_protection.yaml (the last stage
+  # of every step) keeps the steering from pointing the robot into the equipment when the
+  # fault lies elsewhere (delta_theta Large), where the paper's suppressed steering let
+  # robots meet walls at an angle (failure 1).
   - name: Table 1
     output: steering
-    columns: {input: theta_fault, terms: [Z, SP, SN, MP, MN, HP, HN]}
+    columns: {input: theta_fault, terms: [Z, SP, SN, MP, MN]}
     rows:
       - when: {delta_theta: L}
-        cells: {Z: 0, SP: +L1, SN: -L1, MP: +L2, MN: -L2, HP: +L3, HN: -L3}
+        cells: {Z: 0, SP: +L1, SN: -L1, MP: +L2, MN: -L2}
       - when: {delta_theta: M}
-        cells: {Z: 0, SP: +L3, SN: -L3, MP: +L4, MN: -L4, HP: +L5, HN: -L5}
+        cells: {Z: 0, SP: +L3, SN: -L3, MP: +L4, MN: -L4}
       - when: {delta_theta: S}
-        cells: {Z: 0, SP: +L4, SN: -L4, MP: +L5, MN: -L5, HP: +L6, HN: -L6}
+        cells: {Z: 0, SP: +L4, SN: -L4, MP: +L5, MN: -L5}
+
+  # The fault behind (HP, HN): a full-lock turn, on one side or the other, never a mix.
+  # Toward the fault, unless the fault is well behind (|theta_fault| > 90, fully from 120)
+  # AND the equipment is within turning reach (d_boundary below 1.3 m, fully below 0.9 m):
+  # then away from the equipment (its side: equipment dead ahead, toward the fault's
+  # side). The two preferences are weighed in one expression whose sign is the turn:
+  # written as a table of opposite full-lock cells, the T-S mean of "left" and "right"
+  # where two cells overlap was no turn at all, and a generated robot drove straight out
+  # of the cell away from a fault behind it.
+  - name: Table 1 (fault behind)
+    output: steering
+    columns: {input: theta_fault, terms: [HP, HN]}
+    rows:
+      - cells:   # HP's fault side is +1 (left), HN's -1; HP owns -180 exactly (the seam tie-break above)
+          HP: "side(1 + (side(TIE_DEG - theta_boundary) - 1) * min(1, max(0, (D_OPEN - d_boundary) / (D_OPEN - D_REACH))) * min(1, max(0, (abs(theta_fault) - 90) / BEHIND_SPAN_DEG))) * L6"
+          HN: "side(-1 + (side(-TIE_DEG - theta_boundary) + 1) * min(1, max(0, (D_OPEN - d_boundary) / (D_OPEN - D_REACH))) * min(1, max(0, (abs(theta_fault) - 90) / BEHIND_SPAN_DEG))) * L6"
 
   # The paper's rows "N, M/S" and "VN, M/S" are written as one row per label with the
   # same cells: with OR = max, a row [M, S] fires at only 0.5 where S and M cross
@@ -133,7 +186,7 @@ tables:
       - when: {d_boundary: VN, delta_theta: L}
         cells: {Z: P1, SP: P1, SN: P1, MP: P1, MN: P1, HP: P1, HN: P1}
       - when: {d_boundary: VN, delta_theta: M}
-        cells: {Z: N4, SP: N3, SN: N3, MP: N2, MN: N2, HP: N1, HN: N1}
+        cells: {Z: P1, SP: P1, SN: P1, MP: P1, MN: P1, HP: P1, HN: P1}
       - when: {d_boundary: VN, delta_theta: S}
         cells: {Z: N4, SP: N3, SN: N3, MP: N2, MN: N2, HP: N1, HN: N1}
 
@@ -145,14 +198,14 @@ surfaces:
     output: steering
     x: theta_fault
     y: delta_theta
-    fixed: {d_boundary: 1.0}
+    fixed: {d_boundary: 1.0, theta_boundary: 180.0}
   - name: Table 2 traction over fault angle and boundary distance (fault on the nearest equipment)
     output: traction
     x: theta_fault
     y: d_boundary
-    fixed: {delta_theta: 10.0}
+    fixed: {delta_theta: 10.0, theta_boundary: 10.0}
   - name: Table 2 traction over fault angle and boundary distance (fault elsewhere)
     output: traction
     x: theta_fault
     y: d_boundary
-    fixed: {delta_theta: 120.0}
+    fixed: {delta_theta: 120.0, theta_boundary: 150.0}

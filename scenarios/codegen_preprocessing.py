@@ -46,10 +46,10 @@ static {R} {p}static_safety_radius_m({R} v_max, {R} a_max, {R} t_delay, {R} sens
     return {p}stopping_distance_m(v_max, a_max) + {p}delay_distance_m(v_max, t_delay) + sensor_error;
 }""",
     "relative_speed_mps": """\
-/* v_rel = |v_obs - v_robot| (vectors, world frame) */
+/* v_rel = |v_obs - v_robot| (vectors, world frame), as geometry.norm: sqrt(dx^2 + dy^2) */
 static {R} {p}relative_speed_mps({R} obs_vx, {R} obs_vy, {R} robot_vx, {R} robot_vy)
 {
-    return {m:hypot}(obs_vx - robot_vx, obs_vy - robot_vy);
+    return {p}norm(obs_vx - robot_vx, obs_vy - robot_vy);
 }""",
     "dynamic_safety_radius_m": """\
 /* R_safe_dyn = R_safe_sta + k * v_rel^2 / (2 a_max) */
@@ -72,6 +72,123 @@ static {R} {p}dynamic_trend_deg({R} theta_rel_v_deg, {R} theta_obs_deg) { return
     "static_trend_deg": """\
 /* theta_sta_trend = wrap(180 - theta_obs): a still obstacle drifts backwards past the robot */
 static {R} {p}static_trend_deg({R} theta_obs_deg) { return {p}wrap_deg({L:180} - theta_obs_deg); }""",
+    "equipment_bearing_deg": """\
+/* theta_boundary: bearing of the nearest equipment, blended across a corner (deg). Each wall's
+ * unit vector weighted by exp(-(d - d_min) / blend_m), theta_boundary the direction of the sum;
+ * blend_m = 0: the bearing of the nearest wall (the first of equals), the paper's definition. */
+static {R} {p}equipment_bearing_deg(const {p}wall *walls, int n, {R} blend_m)
+{
+    {R} nearest = walls[0].distance, sx = {L:0}, sy = {L:0}, w;
+    int k;
+    for (k = 1; k < n; k++) nearest = {p}pymin(nearest, walls[k].distance);
+    if (blend_m <= {L:0}) {
+        for (k = 0; walls[k].distance != nearest; k++) continue;
+        return {p}degrees(walls[k].bearing);
+    }
+    for (k = 0; k < n; k++) {
+        w = {m:exp}(-(walls[k].distance - nearest) / blend_m);
+        sx += w * {m:cos}({p}radians({p}degrees(walls[k].bearing)));
+        sy += w * {m:sin}({p}radians({p}degrees(walls[k].bearing)));
+    }
+    return {p}degrees({m:atan2}(sy, sx));
+}""",
+    "collision_course_deg": """\
+/* theta_block of a MOVING obstacle = wrap(theta_trend + 180): 0 when its relative motion points
+ * straight at the robot, +-90 across the line of sight, +-180 straight away */
+static {R} {p}collision_course_deg({R} trend_deg) { return {p}wrap_deg(trend_deg + {L:180}); }""",
+    "predicted_clearance_m": """\
+/* One sample of predicted_clearance_m: the gap at time t, math.hypot's (exact = 1) or, for the
+ * search below, with sqrt(dx^2 + dy^2) in its place (exact = 0); *slack bounds how far that can
+ * be from the exact gap (the naive root is within 2.5 units in the last place of the true one,
+ * math.hypot within 1; 2^-40 of the magnitudes is some 250 times that). */
+static {R} {p}gap_at({R} x0, {R} y0, {R} vx, {R} vy, {R} hl, {R} hw, {R} radius_m, {R} t, int exact, {R} *slack)
+{
+    {R} dx = {m:fabs}(x0 + vx * t) - hl, dy = {m:fabs}(y0 + vy * t) - hw;
+    {R} px = {p}pymax(dx, {L:0}), py = {p}pymax(dy, {L:0}), inside = {p}pymin({p}pymax(dx, dy), {L:0});
+    {R} h = exact ? {p}pyhypot(px, py) : {m:sqrt}(px * px + py * py);
+    *slack = {L:9.094947017729282e-13} * (h + {m:fabs}(inside) + {m:fabs}(radius_m)) + {L:1e-30};
+    return h + inside - radius_m;
+}
+
+/* Least gap between the footprint (length x width, centred on the robot's centre) and an obstacle
+ * moving at velocity_rel relative to the robot (heading held) over the next horizon_s, sampled
+ * at `samples` (at most {P}_CLEARANCE_SAMPLES) instants. (rx, ry) = robot centre minus obstacle
+ * centre, world. Python's loop takes math.hypot at every sample; its minimum is the same when
+ * math.hypot is taken only where it can be the minimum: a first pass bounds the minimum from
+ * above with the cheap root, the second takes the exact gap of each sample that can lie below
+ * that bound (a few at most; in float every sample: float is not promised to the bit). */
+static {R} {p}predicted_clearance_m({R} rx, {R} ry, {R} vrx, {R} vry, {R} heading_rad, {R} radius_m,
+                                   {R} length, {R} width, {R} horizon_s, int samples)
+{
+    {R} c = {m:cos}(heading_rad), s_ = {m:sin}(heading_rad), qx = -rx, qy = -ry;
+    {R} x0 = qx * c + qy * s_, y0 = -qx * s_ + qy * c;  /* obstacle in the robot frame */
+    {R} vx = vrx * c + vry * s_, vy = -vrx * s_ + vry * c;
+    {R} hl = length / {L:2}, hw = width / {L:2}, best = {INF}, bound = {INF}, slack;
+    {R} t[{P}_CLEARANCE_SAMPLES], low[{P}_CLEARANCE_SAMPLES];
+    int k;
+    for (k = 0; k < samples; k++) {
+        t[k] = horizon_s * ({R})k / ({R})(samples - 1);
+        low[k] = {L:0};
+        if ({SEARCH}) {
+            low[k] = {p}gap_at(x0, y0, vx, vy, hl, hw, radius_m, t[k], 0, &slack);
+            bound = {p}pymin(bound, low[k] + slack);
+            low[k] -= slack;
+        }
+    }
+    for (k = 0; k < samples; k++) {
+        if (!{SEARCH} || low[k] <= bound) best = {p}pymin(best, {p}gap_at(x0, y0, vx, vy, hl, hw, radius_m, t[k], 1, &slack));
+    }
+    return best;
+}""",
+    "_dodge_preference": """\
+/* Sort key for the two ways out of an obstacle's path (larger is better), lexicographic:
+ * (away from near equipment in 45-deg steps, forward, toward the fault's side, left) */
+static void {p}dodge_preference({R} direction_deg, {R} theta_fault_deg, {R} theta_boundary_deg, int wall_near,
+                                {R} key[4])
+{
+    {R} away_from_wall = wall_near ? {m:fabs}({p}wrap_deg(direction_deg - theta_boundary_deg)) : {L:0};
+    key[0] = {m:rint}(away_from_wall / {L:45});  /* Python's round(): half to even */
+    key[1] = {m:cos}({p}radians(direction_deg)) > {FORWARD} ? {L:1} : {L:0};  /* round(forward, 6) > 0.05 */
+    key[2] = {m:fabs}(theta_fault_deg) > {L:1}
+        ? {m:copysign}({L:1}, direction_deg) * {m:copysign}({L:1}, theta_fault_deg) : {L:0};
+    key[3] = direction_deg >= {L:0} ? {L:1} : {L:0};
+}""",
+    "dodge_direction_deg": """\
+/* theta_dodge: which way to move to pass a moving obstacle (deg, robot frame), and *side, the side
+ * of its relative path chosen (+1: the relative velocity turned +90 deg). Carry on (the robot at
+ * its intended velocity) unless that leaves less than needed_m; then stop if that keeps needed_m,
+ * or if standing is not touched and keeps more. Within tie_m of the path: the committed side
+ * (0: none), else the preferred one (dodge_preference; equal keys: +1). */
+static {R} {p}dodge_direction_deg({R} rx, {R} ry, {R} obs_vx, {R} obs_vy, {R} int_vx, {R} int_vy,
+                                 {R} heading_rad, {R} clearance_go_m, {R} clearance_stop_m, {R} needed_m,
+                                 {R} tie_m, {R} theta_fault_deg, {R} theta_boundary_deg, int wall_near,
+                                 int committed, int *side)
+{
+    int stop = clearance_go_m < needed_m
+        && (clearance_stop_m >= needed_m || clearance_stop_m > {p}pymax(clearance_go_m, {L:0}));
+    {R} ux = stop ? obs_vx : obs_vx - int_vx, uy = stop ? obs_vy : obs_vy - int_vy;
+    {R} speed = {p}pyhypot(ux, uy), miss, left_normal, by_side[2], key_left[4], key_right[4];
+    int k;
+    if (speed < {L:1e-09}) {
+        *side = committed ? committed : 1;
+        return {p}wrap_deg({p}degrees({m:atan2}(ry, rx) - heading_rad));
+    }
+    miss = (ux * ry - uy * rx) / speed;  /* signed distance of the robot from the relative path */
+    left_normal = {p}wrap_deg({p}degrees({m:atan2}(ux, -uy) - heading_rad));  /* u turned +90 deg */
+    by_side[0] = left_normal;                               /* side +1 */
+    by_side[1] = {p}wrap_deg(left_normal + {L:180});      /* side -1 */
+    if ({m:fabs}(miss) > tie_m) {
+        *side = miss > {L:0} ? 1 : -1;
+    } else if (committed == 1 || committed == -1) {
+        *side = committed;
+    } else {
+        {p}dodge_preference(by_side[0], theta_fault_deg, theta_boundary_deg, wall_near, key_left);
+        {p}dodge_preference(by_side[1], theta_fault_deg, theta_boundary_deg, wall_near, key_right);
+        for (k = 0; k < 3 && key_right[k] == key_left[k]; k++) continue;
+        *side = key_right[k] > key_left[k] ? -1 : 1;  /* max() keeps the first of equals: +1 */
+    }
+    return by_side[*side == 1 ? 0 : 1];
+}""",
 }
 
 # What the formulas stand on (Python's float %, math.degrees and math.radians).
@@ -90,4 +207,83 @@ static {R} {p}pymod({R} a, {R} b)
 
 /* math.degrees and math.radians: x * (180 / pi), x * (pi / 180). */
 static {R} {p}degrees({R} rad) { return rad * ({L:180} / {L:3.141592653589793}); }
-static {R} {p}radians({R} deg) { return deg * ({L:3.141592653589793} / {L:180}); }"""
+static {R} {p}radians({R} deg) { return deg * ({L:3.141592653589793} / {L:180}); }
+
+/* Python's min(a, b) and max(a, b): the first argument unless the second is smaller (larger). */
+static {R} {p}pymin({R} a, {R} b) { return b < a ? b : a; }
+static {R} {p}pymax({R} a, {R} b) { return b > a ? b : a; }
+
+/* geometry.norm: |(dx, dy)| as sqrt(dx^2 + dy^2), the simulator's distances. */
+static {R} {p}norm({R} dx, {R} dy) { return {m:sqrt}(dx * dx + dy * dy); }"""
+
+# Python's math.hypot, which preprocessing.py uses where geometry.norm is not: correctly rounded
+# (CPython's vector_norm), where the C library's hypot is not (glibc 2.36 differs in the last bit
+# about once in 500 pairs). In float nothing is promised to the bit and hypotf serves.
+HYPOT = {
+    "double": """\
+/* Python's math.hypot(x, y) to the bit (CPython's vector_norm): scaled by a power of two, the
+ * squares summed as double-length numbers, a square root and one differential correction. The
+ * C library's hypot is not correctly rounded and differs in the last bit about once in 500.
+ * Products are split by Dekker (no fma needed); build without contraction (-ffp-contract=off,
+ * GCC's default for -std=c99). predicted_clearance_m calls it 82 times per moving obstacle,
+ * mostly with one side 0 (the obstacle beside or ahead of the footprint): that is |x|, at once. */
+typedef struct { double hi, lo; } {p}double_length;
+
+static {p}double_length {p}exact_product(double x, double y)
+{
+    {p}double_length r;
+    double cx = 134217729.0 * x, cy = 134217729.0 * y;  /* 2^27 + 1: Veltkamp's split */
+    double xh = cx - (cx - x), xl = x - xh, yh = cy - (cy - y), yl = y - yh;
+    r.hi = x * y;
+    r.lo = xl * yl - (((r.hi - xh * yh) - xl * yh) - xh * yl);
+    return r;
+}
+
+static {p}double_length {p}fast_sum(double a, double b)  /* |a| >= |b| */
+{
+    {p}double_length r;
+    r.hi = a + b;
+    r.lo = (a - r.hi) + b;
+    return r;
+}
+
+static double {p}pyhypot(double x, double y)
+{
+    double v[2], max, scale, csum = 1.0, frac1 = 0.0, frac2 = 0.0, h, tiny = 1.0;
+    {p}double_length pr, sm;
+    int e, k;
+    v[0] = fabs(x);
+    v[1] = fabs(y);
+    max = v[1] > v[0] ? v[1] : v[0];
+    if (isinf(v[0]) || isinf(v[1])) return HUGE_VAL;
+    if (isnan(v[0]) || isnan(v[1])) return v[0] + v[1];
+    if (v[0] == 0.0 || v[1] == 0.0) return max;  /* what the steps below give: |x| is exact (tested) */
+    frexp(max, &e);
+    if (e < -1023) {  /* subnormal: scale up by 2^1022 first */
+        tiny = 2.2250738585072014e-308;
+        v[0] /= tiny;
+        v[1] /= tiny;
+        max /= tiny;
+        frexp(max, &e);
+    }
+    scale = ldexp(1.0, -e);
+    for (k = 0; k < 2; k++) {
+        pr = {p}exact_product(v[k] * scale, v[k] * scale);
+        sm = {p}fast_sum(csum, pr.hi);
+        csum = sm.hi;
+        frac1 += pr.lo;
+        frac2 += sm.lo;
+    }
+    h = sqrt(csum - 1.0 + (frac1 + frac2));
+    pr = {p}exact_product(-h, h);
+    sm = {p}fast_sum(csum, pr.hi);
+    csum = sm.hi;
+    frac1 += pr.lo;
+    frac2 += sm.lo;
+    h += (csum - 1.0 + (frac1 + frac2)) / (2.0 * h);
+    return tiny * (h / scale);
+}""",
+    "float": """\
+/* Python's math.hypot (correctly rounded in double); in float hypotf. */
+static float {p}pyhypot(float x, float y) { return hypotf(x, y); }""",
+}

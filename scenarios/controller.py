@@ -10,6 +10,9 @@ Each control step:
    avoids it, with ``dynamic_avoidance`` when the obstacle moves (its speed at least
    ``moving_speed_threshold_mps``) and ``static_avoidance`` otherwise; below, or with
    no obstacle at all, it navigates (``navigation``).
+4. Whatever controller ran, its command passes ``equipment_protection`` last (issue 10):
+   on/inside the protection boundary with the equipment ahead the traction is capped
+   at a brake, so no rule of any other file can drive the robot into the equipment.
 
 Conventions (all from docs/controller-contract.md, computed in preprocessing.py):
 
@@ -50,6 +53,7 @@ class ObstacleAssessment:
     trend: float          # deg
     block: float          # deg
     urgency: float
+    dodge: float = 0.0    # deg, the way out of a moving obstacle's path (preprocessing.dodge_direction_deg)
 
 
 @dataclass(frozen=True)
@@ -64,8 +68,9 @@ class Decision:
     priority: str | None
     necessity: float
     assessments: tuple[ObstacleAssessment, ...] = field(default_factory=tuple)
-    steering_deg: float = 0.0
+    steering_deg: float = 0.0           # the command after equipment protection
     traction: float = 0.0
+    mode_traction: float = 0.0          # what the mode's controller asked for, before protection
 
     @property
     def urgencies(self) -> dict[str, float]:
@@ -78,6 +83,12 @@ class HierarchicalController:
         self.systems = hierarchy.systems
         s = hierarchy.safety
         self.r_safe_static = pre.static_safety_radius_m(s.v_max_mps, s.a_max_mps2, s.t_delay_s, s.sensor_error_m)
+        self._mode = NAVIGATION          # the switching state: current mode and since when (s)
+        self._since: float | None = None
+        # The side of each moving obstacle's relative path the robot has chosen to pass on
+        # (+1: the path on the robot's right): kept while avoiding, so that a tie, decided
+        # once, is not decided again every step (preprocessing.dodge_direction_deg).
+        self._dodge_sides: dict[str, int] = {}
 
     # -- the pieces ----------------------------------------------------------------
     def fault_azimuth_deg(self, p: Perception) -> float:
@@ -85,7 +96,9 @@ class HierarchicalController:
         return self._run("fault_azimuth", values)["theta_fault"]
 
     def navigation_inputs(self, p: Perception, theta_fault: float) -> dict[str, float]:
-        theta_boundary = math.degrees(p.equipment.bearing)
+        walls = [(w.distance, math.degrees(w.bearing)) for w in p.equipment.walls] or \
+            [(p.equipment.distance, math.degrees(p.equipment.bearing))]
+        theta_boundary = pre.equipment_bearing_deg(walls, self.h.spec.equipment.bearing_blend_m)
         return {
             "theta_fault": theta_fault,
             "theta_boundary": theta_boundary,
@@ -93,26 +106,42 @@ class HierarchicalController:
             "d_boundary": p.equipment.boundary_distance,
         }
 
-    def obstacle_inputs(self, p: Perception, o: ObstacleView, theta_fault: float) -> ObstacleAssessment:
-        s, sw = self.h.safety, self.h.switching
+    def obstacle_inputs(self, p: Perception, o: ObstacleView, nav: dict[str, float]) -> ObstacleAssessment:
+        s, sw, mo = self.h.safety, self.h.switching, self.h.spec.moving_obstacles
+        theta_fault = nav["theta_fault"]
         moving = o.speed >= sw.moving_speed_threshold_mps
         distance = o.clearance if s.distance == "clearance" else o.centre_distance
         theta_obs = math.degrees(o.bearing)
+        block = pre.block_angle_deg(theta_fault, theta_obs)
+        dodge = 0.0
         if moving:
             v_rel = pre.relative_speed_mps(o.velocity, p.velocity)
             radius = pre.dynamic_safety_radius_m(self.r_safe_static, s.k_s, v_rel, s.a_max_mps2)
-            rel_velocity = (o.velocity[0] - p.velocity[0], o.velocity[1] - p.velocity[1])
+            intended = (s.v_max_mps * math.cos(p.heading), s.v_max_mps * math.sin(p.heading))
+            own = intended if mo.relative_to == "intended_motion" else p.velocity
+            rel_velocity = (o.velocity[0] - own[0], o.velocity[1] - own[1])
             trend = pre.dynamic_trend_deg(pre.velocity_direction_deg(rel_velocity, p.heading), theta_obs)
             theta_obs_v = pre.velocity_direction_deg(o.velocity, p.heading)
+            if mo.block == "collision_course":
+                block = pre.collision_course_deg(trend)
+            apart = (p.centre[0] - o.position[0], p.centre[1] - o.position[1])
+            go = (o.velocity[0] - intended[0], o.velocity[1] - intended[1])
+            clearances = [pre.predicted_clearance_m(apart, v, p.heading, o.radius, p.footprint, mo.dodge_horizon_s)
+                          for v in (go, o.velocity)]
+            dodge, side = pre.dodge_direction_deg(
+                apart, o.velocity, intended, p.heading,
+                clearance_go_m=clearances[0], clearance_stop_m=clearances[1], needed_m=mo.dodge_clearance_m,
+                tie_m=mo.dodge_tie_m, theta_fault_deg=theta_fault, theta_boundary_deg=nav["theta_boundary"],
+                wall_near=nav["d_boundary"] < mo.dodge_wall_near_m, committed=self._dodge_sides.get(o.name))
+            self._dodge_sides[o.name] = side
         else:
             radius = self.r_safe_static
             trend = pre.static_trend_deg(theta_obs)
             theta_obs_v = 0.0
         breached = pre.breached_level(distance, radius)
-        block = pre.block_angle_deg(theta_fault, theta_obs)
         urgency = self._run("urgency", {"breached": breached, "trend": trend, "block": block})["urgency"]
         return ObstacleAssessment(o.name, moving, distance, radius, breached, theta_obs, theta_obs_v,
-                                  trend, block, urgency)
+                                  trend, block, urgency, dodge)
 
     @staticmethod
     def priority_of(assessments: list[ObstacleAssessment]) -> ObstacleAssessment | None:
@@ -124,22 +153,22 @@ class HierarchicalController:
     def decide(self, p: Perception) -> tuple[Command, Decision]:
         theta_fault = self.fault_azimuth_deg(p)
         nav = self.navigation_inputs(p, theta_fault)
-        assessments = [self.obstacle_inputs(p, o, theta_fault) for o in p.obstacles]
+        assessments = [self.obstacle_inputs(p, o, nav) for o in p.obstacles]
         priority = self.priority_of(assessments)
         necessity = 0.0
-        mode = NAVIGATION
         if priority is not None:
             necessity = self._run("necessity", {"breached": priority.breached, "trend": priority.trend,
                                                 "block": priority.block})["necessity"]
-            if necessity >= self.h.switching.avoid_threshold:
-                mode = AVOID_DYNAMIC if priority.moving else AVOID_STATIC
+        mode = self._switch(p.t, necessity, priority)
         if mode == NAVIGATION:
             out = self._run("navigation", nav)
         else:
             values = dict(nav, breached=priority.breached, theta_obs=priority.theta_obs,
-                          theta_obs_v=priority.theta_obs_v)
+                          theta_obs_v=priority.theta_obs_v, theta_dodge=priority.dodge)
             out = self._run("dynamic_avoidance" if mode == AVOID_DYNAMIC else "static_avoidance", values)
-        steering, traction = out["steering"], out["traction"]
+        guarded = self._run("equipment_protection", dict(nav, steering_in=out["steering"], traction_in=out["traction"],
+                                                         theta_obs=180.0 if mode == NAVIGATION else priority.theta_obs))
+        steering, traction = guarded["steering"], guarded["traction"]
         decision = Decision(
             mode=mode,
             theta_fault=theta_fault,
@@ -151,8 +180,27 @@ class HierarchicalController:
             assessments=tuple(assessments),
             steering_deg=steering,
             traction=traction,
+            mode_traction=out["traction"],
         )
         return Command(acceleration=traction, steering=math.radians(steering)), decision
+
+    def _switch(self, t: float, necessity: float, priority: ObstacleAssessment | None) -> str:
+        """The mode for this step: T_avoid to enter avoidance, release_threshold to leave it,
+        and no change before min_dwell_s in the current mode (switching block of the hierarchy)."""
+        sw = self.h.switching
+        avoiding = self._mode != NAVIGATION
+        wanted_avoid = priority is not None and necessity >= (sw.release_threshold if avoiding else sw.avoid_threshold)
+        wanted = (AVOID_DYNAMIC if priority.moving else AVOID_STATIC) if wanted_avoid else NAVIGATION
+        dwelt = self._since is None or t - self._since >= sw.min_dwell_s - 1e-9
+        # Avoidance starts at once (safety first); going back to navigation waits out the dwell,
+        # unless there is nothing left to avoid.
+        if wanted != self._mode and (wanted != NAVIGATION or dwelt or priority is None):
+            self._mode, self._since = wanted, t
+            if wanted == NAVIGATION:
+                self._dodge_sides.clear()
+        elif self._since is None:
+            self._since = t
+        return self._mode
 
     def _run(self, role: str, values: dict[str, float]) -> dict[str, float]:
         """Evaluate one rule file with exactly the inputs and signals it declares."""

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Mapping, Sequence
 
-from pydantic import BaseModel, ConfigDict, Field, create_model
+from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
 
 from fuzzyspec import builtins, compile_document
 from fuzzyspec.errors import Location, Problem, SpecError, did_you_mean
@@ -30,7 +30,8 @@ from .overrides import read_with_overrides
 HIERARCHY_PREFIX = "hierarchy."   # --set hierarchy.switching.avoid_threshold=0.6
 RULES_PREFIX = "rules."           # --set rules.navigation.constants.L3=18
 
-ROLES = ("fault_azimuth", "navigation", "static_avoidance", "dynamic_avoidance", "necessity", "urgency")
+ROLES = ("fault_azimuth", "navigation", "static_avoidance", "dynamic_avoidance", "necessity", "urgency",
+         "equipment_protection")
 
 # The names the controller can supply to each role, and the outputs it reads from it.
 SUPPLIED: dict[str, set[str]] = {
@@ -38,10 +39,13 @@ SUPPLIED: dict[str, set[str]] = {
                       ("F SL ML BL L BBL BML BSL B BSR BMR BBR R BR MR SR".split())},
     "navigation": {"theta_fault", "delta_theta", "d_boundary", "theta_boundary"},
     "static_avoidance": {"breached", "theta_obs", "d_boundary", "delta_theta", "theta_fault", "theta_boundary"},
-    "dynamic_avoidance": {"breached", "theta_obs", "theta_obs_v", "d_boundary", "delta_theta",
+    "dynamic_avoidance": {"breached", "theta_obs", "theta_obs_v", "theta_dodge", "d_boundary", "delta_theta",
                           "theta_fault", "theta_boundary"},
     "necessity": {"breached", "trend", "block"},
     "urgency": {"breached", "trend", "block"},
+    # The last stage: the active controller's command comes in as steering_in, traction_in.
+    "equipment_protection": {"d_boundary", "theta_boundary", "delta_theta", "theta_fault",
+                             "steering_in", "traction_in", "theta_obs"},  # the active mode's command; the avoided obstacle's bearing (180: none)
 }
 READ: dict[str, set[str]] = {
     "fault_azimuth": {"theta_fault"},
@@ -50,6 +54,7 @@ READ: dict[str, set[str]] = {
     "dynamic_avoidance": {"steering", "traction"},
     "necessity": {"necessity"},
     "urgency": {"urgency"},
+    "equipment_protection": {"steering", "traction"},
 }
 
 
@@ -64,6 +69,7 @@ class RulebasePaths(_Strict):
     dynamic_avoidance: str
     necessity: str
     urgency: str
+    equipment_protection: str
 
 
 class _RuleFileChoice(_Strict):
@@ -79,7 +85,41 @@ RuleFileChoice = create_model("RuleFileChoice", __base__=_RuleFileChoice,
 
 class SwitchingSpec(_Strict):
     avoid_threshold: float = Field(ge=0, le=1, allow_inf_nan=False)
+    # Hysteresis (issue 10, failure 7: the mode flipped every step while the necessity sat
+    # on T_avoid): once avoiding, the robot goes back to navigation only when the
+    # necessity falls below release_threshold, and no mode is left before min_dwell_s.
+    release_threshold: float = Field(ge=0, le=1, allow_inf_nan=False)
+    min_dwell_s: float = Field(ge=0, allow_inf_nan=False)
     moving_speed_threshold_mps: float = Field(ge=0, allow_inf_nan=False)
+
+    @model_validator(mode="after")
+    def _release_below_avoid(self) -> "SwitchingSpec":
+        if self.release_threshold > self.avoid_threshold:
+            raise ValueError(f"release_threshold ({self.release_threshold}) must not exceed avoid_threshold "
+                             f"({self.avoid_threshold}): the robot would leave avoidance while still above the entry level")
+        return self
+
+
+class MovingObstaclesSpec(_Strict):
+    """How a moving obstacle is judged and passed (scenarios/preprocessing.py)."""
+
+    # necessity's block input for a moving obstacle: the paper's fault direction, or
+    # whether its relative motion is a collision course (collision_course_deg).
+    block: Literal["fault_direction", "collision_course"]
+    # whose motion the obstacle's relative motion is taken against for trend, block and
+    # dodge: the robot's velocity now (the paper's v_rel), or the motion it intends (its
+    # heading at v_max): "will it hit me if I carry on" does not change when the robot
+    # brakes to let the obstacle pass.
+    relative_to: Literal["current_motion", "intended_motion"]
+    # dodge_direction_deg: carry on unless that leaves less than dodge_clearance_m between
+    # footprint and obstacle within dodge_horizon_s (straight ahead at v_max); then stop if
+    # that leaves enough. Within dodge_tie_m of the obstacle's relative path the side is
+    # chosen (away from equipment closer than dodge_wall_near_m, else forward, else the
+    # fault's side, else left).
+    dodge_clearance_m: float = Field(ge=0, allow_inf_nan=False)
+    dodge_horizon_s: float = Field(gt=0, allow_inf_nan=False)
+    dodge_tie_m: float = Field(ge=0, allow_inf_nan=False)
+    dodge_wall_near_m: float = Field(ge=0, allow_inf_nan=False)
 
 
 class SafetyBoundarySpec(_Strict):
@@ -93,6 +133,9 @@ class SafetyBoundarySpec(_Strict):
 
 class EquipmentSpec(_Strict):
     protection_margin_m: float = Field(ge=0, allow_inf_nan=False)
+    # theta_boundary across a corner (scenarios/preprocessing.py equipment_bearing_deg);
+    # 0 = the paper's single nearest point.
+    bearing_blend_m: float = Field(ge=0, allow_inf_nan=False)
 
 
 class HierarchyFile(_Strict):
@@ -101,6 +144,7 @@ class HierarchyFile(_Strict):
     description: str
     rulebases: RulebasePaths
     switching: SwitchingSpec
+    moving_obstacles: MovingObstaclesSpec
     safety_boundary: SafetyBoundarySpec
     equipment: EquipmentSpec
     notes: Any = None  # free-form design notes; the controller ignores them

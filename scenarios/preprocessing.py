@@ -86,3 +86,133 @@ def dynamic_trend_deg(theta_rel_v_deg: float, theta_obs_deg: float) -> float:
 def static_trend_deg(theta_obs_deg: float) -> float:
     """θ_sta_trend = wrap(180 − θ_obs): a still obstacle drifts backwards past a forward-moving robot."""
     return wrap_deg(180.0 - theta_obs_deg)
+
+
+def equipment_bearing_deg(walls: list[tuple[float, float]], blend_m: float) -> float:
+    """θ_boundary: bearing of the nearest equipment, blended across a corner (degrees).
+
+    ``walls`` are (distance m, bearing deg) of each equipment wall's nearest point. The
+    paper's θ_boundary is the bearing of the single nearest point; in a corner that jumps
+    by 90° where the two walls are equally near (the bisector), and a controller steering
+    away from "the" wall turns toward the other one. Here each wall's unit vector is
+    weighted by exp(−(d − d_min) / blend_m) and θ_boundary is the direction of the sum: on
+    the bisector it points into the corner, a wall farther than a few blend_m no longer
+    counts, and blend_m = 0 is the paper's definition.
+    """
+    nearest = min(d for d, _ in walls)
+    if blend_m <= 0.0:
+        return next(b for d, b in walls if d == nearest)
+    sx = sy = 0.0
+    for d, b in walls:
+        w = math.exp(-(d - nearest) / blend_m)
+        sx += w * math.cos(math.radians(b))
+        sy += w * math.sin(math.radians(b))
+    return math.degrees(math.atan2(sy, sx))
+
+
+def collision_course_deg(trend_deg: float) -> float:
+    """θ_block of a MOVING obstacle: how far its relative motion points off the robot.
+
+    wrap(θ_trend + 180): 0 when it moves (relative to the robot) straight at the robot,
+    ±90 when it moves across the line of sight, ±180 when straight away. The paper's
+    θ_block = wrap(θ_fault − θ_obs) asks whether an obstacle lies on the way to the fault;
+    for a moving obstacle what matters is whether it is on a collision course: one
+    crossing the robot's path from the side was NoBlock and never avoided (issue 10,
+    failure 5). Its miss distance is d · sin|θ|. Chosen by the hierarchy's
+    ``moving_obstacles.block``.
+    """
+    return wrap_deg(trend_deg + 180.0)
+
+
+def predicted_clearance_m(
+    robot_minus_obstacle: tuple[float, float],
+    velocity_rel: tuple[float, float],
+    heading_rad: float,
+    radius_m: float,
+    footprint: tuple[float, float],
+    horizon_s: float,
+    samples: int = 41,
+) -> float:
+    """Least gap between the robot's footprint and an obstacle over the next ``horizon_s``.
+
+    The obstacle moves at ``velocity_rel`` relative to the robot (the robot holding its
+    heading), a straight line in the robot's frame; the footprint (length, width) is
+    centred on the robot's centre of mass. Sampled at ``samples`` instants (the gap along
+    a line is unimodal within each face's zone, and the samples are 0.25 s apart over the
+    default 10 s).
+    """
+    c, s_ = math.cos(heading_rad), math.sin(heading_rad)
+    qx, qy = -robot_minus_obstacle[0], -robot_minus_obstacle[1]
+    x0, y0 = qx * c + qy * s_, -qx * s_ + qy * c                   # obstacle in the robot frame
+    vx, vy = velocity_rel[0] * c + velocity_rel[1] * s_, -velocity_rel[0] * s_ + velocity_rel[1] * c
+    hl, hw = footprint[0] / 2.0, footprint[1] / 2.0
+    best = math.inf
+    for k in range(samples):
+        t = horizon_s * k / (samples - 1)
+        dx, dy = abs(x0 + vx * t) - hl, abs(y0 + vy * t) - hw
+        gap = math.hypot(max(dx, 0.0), max(dy, 0.0)) + min(max(dx, dy), 0.0) - radius_m
+        best = min(best, gap)
+    return best
+
+
+def dodge_direction_deg(
+    robot_minus_obstacle: tuple[float, float],
+    obstacle_velocity: tuple[float, float],
+    intended_velocity: tuple[float, float],
+    heading_rad: float,
+    *,
+    clearance_go_m: float,
+    clearance_stop_m: float,
+    needed_m: float,
+    tie_m: float,
+    theta_fault_deg: float,
+    theta_boundary_deg: float,
+    wall_near: bool,
+    committed: int | None = None,
+) -> tuple[float, int]:
+    """θ_dodge: which way the robot should move to pass a moving obstacle (deg, robot frame),
+    and the side chosen (+1: the relative velocity turned +90°, -1: turned -90°; the
+    controller keeps it to settle later ties the same way).
+
+    Two ways to let a moving obstacle by: carry on (the robot at its intended velocity) or
+    stop; ``clearance_go_m`` and ``clearance_stop_m`` are the least footprint gaps each
+    would leave (predicted_clearance_m). The robot carries on if that keeps ``needed_m``;
+    else it stops if that does, or if standing still would at least not be touched and
+    leaves more than carrying on; otherwise it carries on and moves out of the way
+    (standing in an obstacle's path waiting to be hit is never the answer). θ_dodge is the
+    direction, perpendicular to the chosen relative path and toward the robot's side of
+    it, in which the robot's own motion increases the miss distance fastest: ahead means
+    keep going, behind means brake (let it pass), beside means turn that way. When the
+    robot is within ``tie_m`` of the path (either side is as short) the side is the
+    ``committed`` one if any, else chosen: away from near equipment; else the side with
+    forward motion; else the fault's side; else left (the paper's tie-break, Section 6.3).
+    """
+    stop = clearance_go_m < needed_m and (clearance_stop_m >= needed_m or clearance_stop_m > max(clearance_go_m, 0.0))
+    if stop:
+        ux, uy = obstacle_velocity
+    else:
+        ux, uy = obstacle_velocity[0] - intended_velocity[0], obstacle_velocity[1] - intended_velocity[1]
+    px, py = robot_minus_obstacle
+    speed = math.hypot(ux, uy)
+    if speed < 1e-9:
+        return wrap_deg(math.degrees(math.atan2(py, px) - heading_rad)), committed or 1
+    miss = (ux * py - uy * px) / speed            # signed distance of the robot from the relative path
+    left_normal = wrap_deg(math.degrees(math.atan2(ux, -uy) - heading_rad))   # u turned +90 deg
+    by_side = {1: left_normal, -1: wrap_deg(left_normal + 180.0)}
+    if abs(miss) > tie_m:
+        side = 1 if miss > 0 else -1
+    elif committed in by_side:
+        side = committed
+    else:
+        side = max(by_side, key=lambda k: _dodge_preference(by_side[k], theta_fault_deg, theta_boundary_deg, wall_near))
+    return by_side[side], side
+
+
+def _dodge_preference(direction_deg: float, theta_fault_deg: float, theta_boundary_deg: float,
+                      wall_near: bool) -> tuple[float, ...]:
+    """Sort key for the two ways out of an obstacle's path (larger is better)."""
+    away_from_wall = abs(wrap_deg(direction_deg - theta_boundary_deg)) if wall_near else 0.0
+    forward = math.cos(math.radians(direction_deg))
+    toward_fault = math.copysign(1.0, direction_deg) * math.copysign(1.0, theta_fault_deg) if abs(theta_fault_deg) > 1.0 else 0.0
+    left = 1.0 if direction_deg >= 0.0 else 0.0
+    return (round(away_from_wall / 45.0), round(forward, 6) > 0.05, toward_fault, left)

@@ -118,6 +118,8 @@ class Simulation:
                                         noise_rel=w.microphone_noise_rel, rng=self.rng)
         return sensing.Perception(
             t=self.t,
+            centre=centre,
+            footprint=(body.length, body.width),
             heading=body.heading,
             speed=r.state.speed,
             velocity=r.velocity(),

@@ -91,27 +91,41 @@ def normalised(intensities: dict[str, float]) -> dict[str, float]:
 
 
 @dataclass(frozen=True)
+class WallView:
+    """One equipment wall as the robot sees it: distance and bearing of its nearest point."""
+
+    wall: str
+    distance: float              # centre of mass to the wall's nearest point
+    bearing: float               # rad, robot frame
+
+
+@dataclass(frozen=True)
 class EquipmentView:
-    """Nearest equipment: distances from the centre of mass, bearing in the robot frame."""
+    """Nearest equipment: distances from the centre of mass, bearing in the robot frame.
+
+    ``walls`` lists every equipment wall (nearest first), so that the controller can tell
+    a corner from a single wall (scenarios/preprocessing.py, equipment_bearing_deg).
+    """
 
     wall: str
     distance: float              # centre of mass to the equipment surface
     boundary_distance: float     # to the protection boundary (0 inside it)
     bearing: float               # rad, robot frame, toward the nearest equipment point
+    walls: tuple[WallView, ...] = ()
 
 
 def nearest_equipment(
     centre: tuple[float, float], heading: float, equipment: tuple[Wall, ...], margin: float
 ) -> EquipmentView:
-    best = None
+    views = []
     for wall in equipment:
         px, py = geometry.closest_point_on_segment(*centre, wall.a, wall.b)
         d = geometry.norm(px - centre[0], py - centre[1])
-        if best is None or d < best[1]:
-            best = (wall.name, d, (px, py))
-    name, d, (px, py) = best
-    bearing = _wrap_pi(geometry.atan2(py - centre[1], px - centre[0]) - heading)
-    return EquipmentView(name, d, max(0.0, d - margin), bearing)
+        views.append(WallView(wall.name, d, _wrap_pi(geometry.atan2(py - centre[1], px - centre[0]) - heading)))
+    views.sort(key=lambda v: v.distance)
+    nearest = views[0]
+    return EquipmentView(nearest.wall, nearest.distance, max(0.0, nearest.distance - margin), nearest.bearing,
+                         tuple(views))
 
 
 def equipment_clearance(body: Rectangle, equipment: tuple[Wall, ...]) -> float:
@@ -153,6 +167,8 @@ class Perception:
     """Everything the controller may use at one instant."""
 
     t: float
+    centre: tuple[float, float]          # own footprint centre (centre of mass), world
+    footprint: tuple[float, float]       # own length and width (m), centred on ``centre``
     heading: float                       # own heading, world (rad) — for velocity directions
     speed: float
     velocity: tuple[float, float]        # own velocity, world

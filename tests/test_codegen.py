@@ -149,13 +149,36 @@ def test_the_header_names_the_file_its_hash_and_the_version():
     assert "int navigation_evaluate(const navigation_inputs *in, navigation_outputs *out);" in code.header
 
 
+def _table(source: str, declaration: str) -> list[str]:
+    return source.split(declaration)[1].split("};")[0].splitlines()
+
+
 def test_table_1_is_a_commented_array_with_the_files_numbers():
-    code = generate_c(fuzzyspec.load(rulebases.resolve("builtin:navigation")))
-    body = code.source.split("static const navigation_real navigation_table_1[3][7] = {")[1].split("};")[0]
-    lines = [l for l in body.splitlines() if "delta_theta=" in l]
-    assert [l.split("*/")[0].strip(" /*") for l in lines] == ["delta_theta=L", "delta_theta=M", "delta_theta=S"]
-    first = [float(v) for v in lines[0].split("{")[1].split("}")[0].split(",")]
-    assert first == [0.0, 5.0, -5.0, 10.0, -10.0, 15.0, -15.0]   # Table 1 row L: 0, ±L1, ±L2, ±L3
+    """A person finds Table 1 in the C: its front half as numbers, its 'fault behind' cells
+    (expressions) as pointers to the expressions, each written out with the file's text."""
+    path = rulebases.resolve("builtin:navigation")
+    fis = fuzzyspec.load(path)
+    source = generate_c(fis).source
+    front = _table(source, "static const navigation_real navigation_table_1[3][5] = {")
+    assert front[1].split() == ["/*", "Z", "SP", "SN", "MP", "MN", "*/"]   # the columns, named
+    rows = [l for l in front if "delta_theta=" in l]
+    assert [l.split("*/")[0].strip(" /*") for l in rows] == ["delta_theta=L", "delta_theta=M", "delta_theta=S"]
+    first = [float(v) for v in rows[0].split("{")[1].split("}")[0].split(",")]
+    c = fis.constants
+    assert first == [0.0, c["L1"], -c["L1"], c["L2"], -c["L2"]]   # Table 1 row L: 0, ±L1, ±L2 (navigation.yaml)
+    text = path.read_text()
+    line = next(n for n, l in enumerate(text.splitlines(), 1) if "name: Table 1 (fault behind)" in l)
+    assert f"/* Table 1 (fault behind) (navigation.yaml:{line}) -> steering [deg]." in source
+    behind = _table(source, "static const navigation_real navigation_table_1_fault_behind[1][2] = {")
+    assert behind[1].split() == ["/*", "HP", "HN", "*/"]
+    slots = [int(v.split("]")[0]) for v in behind[2].split("e[")[1:]]
+    reach = f"min(1, max(0, ({c['D_OPEN']:g} - d_boundary) / {c['D_OPEN'] - c['D_REACH']:g}))"
+    behind_by = f"min(1, max(0, (abs(theta_fault) - 90) / {c['BEHIND_SPAN_DEG']:g}))"
+    for slot, (sign, tie) in zip(slots, (("", "- 1"), ("-", "+ 1"))):   # HP's fault side +1, HN's -1
+        computed = next(l for l in source.splitlines() if l.strip().startswith(f"e[{slot}] = "))
+        expected = (f"side({sign}1 + (((side({sign}{c['TIE_DEG']:g} - theta_boundary) {tie}) * {reach}) * {behind_by})) "
+                    f"* {c['L6']:g}")
+        assert computed.endswith(f"/* {expected} */"), computed   # the file's expression, its constants filled in
 
 
 def test_no_library_beyond_math_and_math_only_where_needed():

@@ -37,7 +37,7 @@ def scene(obstacles=(), *, speed=0.1, fault=FAULT_AHEAD, at=ROBOT_AT, heading=UP
         views.append(sensing.observe_obstacle(Obstacle(name, radius, Motion((0.0, 2.0), (before, after))), 1.0, body))
     raw = sensing.sound_intensities(at, heading, fault, 1.0)
     return sensing.Perception(
-        t=1.0, heading=heading, speed=speed, velocity=(speed * math.cos(heading), speed * math.sin(heading)),
+        t=1.0, centre=at, footprint=(0.429, 0.19), heading=heading, speed=speed, velocity=(speed * math.cos(heading), speed * math.sin(heading)),
         intensities=sensing.normalised(raw),
         equipment=sensing.nearest_equipment(at, heading, EQUIPMENT, 0.3),
         obstacles=tuple(views),
@@ -116,9 +116,18 @@ def test_inputs_follow_the_contract(controller):
     a = decision.assessments[0]
     assert a.theta_obs == pytest.approx(30)
     assert a.theta_obs_v == pytest.approx(90)  # moving −x while the robot faces +y: toward its left
-    assert a.block == pytest.approx(decision.theta_fault - 30, abs=1e-9)
+    # block of a MOVING obstacle (hierarchy moving_obstacles.block: collision_course): how far
+    # its motion relative to the robot's intended motion points off the robot
+    assert a.block == pytest.approx(((a.trend + 180.0) + 180.0) % 360.0 - 180.0, abs=1e-9)
     assert a.moving and a.safety_radius > controller.r_safe_static
     assert a.breached == pytest.approx(a.distance / a.safety_radius)
+
+
+def test_the_paper_s_block_angle_for_moving_obstacles_is_one_setting_away():
+    paper = HierarchicalController(load_hierarchy(HIERARCHY, overrides=["hierarchy.moving_obstacles.block=fault_direction"]))
+    centre = at_bearing(30, 0.8)
+    _, decision = paper.decide(scene([("o", centre, (-0.1, 0.0), 0.1)]))
+    assert decision.assessments[0].block == pytest.approx(decision.theta_fault - 30, abs=1e-9)
 
 
 def test_centre_distance_option_measures_centre_to_centre(controller):

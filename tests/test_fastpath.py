@@ -146,9 +146,11 @@ def test_compiled_expressions_equal_the_tree_walk(text):
 
 
 def test_rule_heavy_files_use_the_numpy_strengths_and_agree():
-    fis = fuzzyspec.load(Path(__file__).parent.parent / "rulebases" / "dynamic_avoidance.yaml")
-    assert len(fis.rules) > 64  # the numpy route of the scalar path
-    test_every_rule_base_fast_paths_match_the_reference(Path(fis.source))
+    heavy = [fis for fis in (fuzzyspec.load(p) for p in sorted((Path(__file__).parent.parent / "rulebases").glob("*.yaml"))
+                             if p.stem != "diagnostic_robot") if len(fis.rules) > 64]  # the numpy route of the scalar path
+    assert heavy
+    for fis in heavy:
+        test_every_rule_base_fast_paths_match_the_reference(Path(fis.source))
 
 
 def test_a_compiled_system_pickles_and_evaluates_the_same_after():

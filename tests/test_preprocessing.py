@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from fuzzy_diag.scenarios import preprocessing as pre
@@ -102,3 +103,83 @@ def test_static_trend_is_the_dynamic_trend_of_a_still_obstacle(at):
     static = pre.static_trend_deg(pre.bearing_to_deg((0.0, 0.0), UP, at))
     dynamic = _dynamic_trend((0.0, 0.1), at, (0.0, 0.0))
     assert pre.wrap_deg(static - dynamic) == pytest.approx(0, abs=1e-9)
+
+
+# -- issue 10: the equipment's bearing in a corner, moving obstacles' collision course and way out
+def test_equipment_bearing_is_the_nearest_wall_away_from_corners():
+    assert pre.equipment_bearing_deg([(0.5, 90.0), (2.0, 0.0)], 0.15) == pytest.approx(90.0, abs=0.1)
+    assert pre.equipment_bearing_deg([(0.5, 90.0), (2.0, 0.0)], 0.0) == 90.0   # 0: the paper's single nearest point
+
+
+def test_equipment_bearing_points_into_a_corner_on_its_bisector():
+    """Two walls equally near: the bearing is between them, not a jump from one to the other."""
+    assert pre.equipment_bearing_deg([(0.6, 90.0), (0.6, 0.0)], 0.15) == pytest.approx(45.0)
+    # and it moves continuously as one wall comes nearer
+    bearings = [pre.equipment_bearing_deg([(0.6, 90.0), (0.6 + d, 0.0)], 0.15) for d in np.linspace(-0.3, 0.3, 61)]
+    assert np.all(np.abs(np.diff(bearings)) < 3.0) and bearings[0] < 10 and bearings[-1] > 80  # 0.3 m apart: ~the nearest
+
+
+def test_collision_course_is_zero_for_an_obstacle_coming_straight_at_the_robot():
+    head_on = _dynamic_trend((0.0, 0.1), (0.0, 1.0), (0.0, -0.1))
+    assert pre.collision_course_deg(head_on) == pytest.approx(0.0, abs=1e-9)
+    assert abs(pre.collision_course_deg(_dynamic_trend((0.0, 0.1), (0.0, 1.0), (0.0, 0.3)))) == pytest.approx(180.0)
+
+
+def _clearance(obstacle_xy, v_rel, heading=UP, radius=0.15):
+    return pre.predicted_clearance_m((-obstacle_xy[0], -obstacle_xy[1]), v_rel, heading, radius, (0.429, 0.19), 10.0)
+
+
+def test_predicted_clearance_of_a_head_on_obstacle_is_a_contact():
+    assert _clearance((0.0, 1.0), (0.0, -0.2)) < 0.0
+
+
+def test_predicted_clearance_of_a_passing_obstacle_is_its_miss_less_the_half_width():
+    # moving straight down past the robot, 0.5 m to its right: misses the 0.095 m half-width by 0.5 - 0.095 - r
+    assert _clearance((0.5, 1.0), (0.0, -0.2)) == pytest.approx(0.5 - 0.095 - 0.15, abs=1e-9)
+
+
+def test_predicted_clearance_of_a_receding_obstacle_is_its_gap_now():
+    now = pre.predicted_clearance_m((0.0, -1.0), (0.0, 0.2), UP, 0.15, (0.429, 0.19), 10.0)
+    assert now == pytest.approx(1.0 - 0.2145 - 0.15, abs=1e-9)
+
+
+def _dodge(robot_minus_obstacle, v_obs, go_clear, stop_clear, *, theta_fault=0.0, theta_boundary=180.0,
+           wall_near=False, committed=None):
+    intended = (0.0, 0.1)   # the robot faces +y (UP) at v_max
+    return pre.dodge_direction_deg(robot_minus_obstacle, v_obs, intended, UP, clearance_go_m=go_clear,
+                                   clearance_stop_m=stop_clear, needed_m=0.10, tie_m=0.10, theta_fault_deg=theta_fault,
+                                   theta_boundary_deg=theta_boundary, wall_near=wall_near, committed=committed)
+
+
+def test_dodge_brakes_for_an_obstacle_that_crosses_in_front_when_carrying_on_would_meet_it():
+    # obstacle 1 m ahead-right moving left across the robot's path; carrying on: contact, stopping: clear
+    dodge, _ = _dodge((-0.5, -1.0), (-0.2, 0.0), go_clear=-0.1, stop_clear=0.5)
+    assert abs(dodge) > 90.0           # the way out is behind: brake (failure mode 5's opposite case)
+
+
+def test_dodge_keeps_going_when_standing_would_be_hit():
+    """Failure mode 5: standing in a crossing obstacle's path is never the way out."""
+    dodge, _ = _dodge((-1.0, 0.0), (-0.2, 0.0), go_clear=0.02, stop_clear=-0.2)   # from the right, moving left
+    assert abs(dodge) <= 90.0
+
+
+def test_dodge_head_on_ties_go_left_or_away_from_near_equipment():
+    left, _ = _dodge((0.0, -1.0), (0.0, -0.1), go_clear=-0.3, stop_clear=-0.3)
+    assert left == pytest.approx(90.0)                         # the paper's head-on choice: left (Section 6.3)
+    right, _ = _dodge((0.0, -1.0), (0.0, -0.1), go_clear=-0.3, stop_clear=-0.3, theta_boundary=80.0, wall_near=True)
+    assert right == pytest.approx(-90.0)                       # equipment on the left: right
+    faulty, _ = _dodge((0.0, -1.0), (0.0, -0.1), go_clear=-0.3, stop_clear=-0.3, theta_fault=-30.0)
+    assert faulty == pytest.approx(-90.0)                      # the fault on the right: right
+
+
+def test_dodge_keeps_a_tie_once_decided():
+    """Decided again every step, a tie flipped with the robot's heading (failure mode 7)."""
+    first, side = _dodge((0.0, -1.0), (0.0, -0.1), go_clear=-0.3, stop_clear=-0.3)
+    again, _ = _dodge((0.0, -1.0), (0.0, -0.1), go_clear=-0.3, stop_clear=-0.3, theta_fault=-30.0, committed=side)
+    assert again == pytest.approx(first)
+
+
+def test_dodge_goes_to_the_robots_own_side_of_an_overtaking_obstacles_path():
+    """Failure mode 6: an obstacle overtaking from behind-left: the way out is to the right."""
+    dodge, _ = _dodge((0.4, 1.0), (0.0, 0.2), go_clear=-0.1, stop_clear=-0.1)   # obstacle 0.4 m left, 1 m behind
+    assert -135.0 < dodge < -45.0

@@ -24,11 +24,14 @@ import paper_tables as T
 RULEBASES = Path(__file__).resolve().parent.parent / "rulebases"
 SIGNALS = [(40.0, 60.0), (40.0, -60.0), (-40.0, 60.0), (-40.0, -60.0)]  # (theta_fault, theta_boundary), none on a tie
 TOL = 1e-9
+# Not one of the paper's tables: the hierarchy, and the equipment-protection stage (issue 10,
+# our design; several partitions over one input by design, tested on its own below).
+NOT_PAPER = {"diagnostic_robot", "equipment_protection"}
 
 
 @pytest.fixture(scope="module")
 def systems():
-    return {p.stem: fuzzyspec.load(p) for p in sorted(RULEBASES.glob("*.yaml")) if p.stem != "diagnostic_robot"}
+    return {p.stem: fuzzyspec.load(p) for p in sorted(RULEBASES.glob("*.yaml")) if p.stem not in NOT_PAPER}
 
 
 def centre(fis, name, label):
@@ -110,13 +113,14 @@ def test_labels_sit_where_the_paper_puts_them(systems):
         mu = fis.memberships(name, np.array([90.0, 180.0, -90.0, -157.5]))
         assert mu["HP"][0] == 1 and mu["HP"][1] == 1, "HP must cover L..B (90..180)"
         assert mu["HN"][2] == 1 and mu["HN"][3] == 1, "HN must cover R..BSR (-90..-157.5)"
-    for name in ("theta_obs", "theta_obs_v"):
-        for label, angle in T.SECTOR_ANGLE.items():
-            mu = dyn.memberships(name, np.array([angle]))
-            assert mu[label][0] == 1, (name, label)
-        # the back sector, written around +180, covers -180 too (its shifted copy)
-        assert dyn.memberships(name, np.array([-180.0]))["B"][0] == 1
-    for fis in (nav, stat, dyn):
+    # dynamic_avoidance's one angle input (issue 10: the way out, theta_dodge) keeps the
+    # paper's eight 45-degree sectors
+    for label, angle in T.SECTOR_ANGLE.items():
+        mu = dyn.memberships("theta_dodge", np.array([angle]))
+        assert mu[label][0] == 1, label
+    # the back sector, written around +180, covers -180 too (its shifted copy)
+    assert dyn.memberships("theta_dodge", np.array([-180.0]))["B"][0] == 1
+    for fis in (nav, stat):
         p = [centre(fis, "d_boundary", label) for label in ("VN", "N", "M", "F")]
         assert p == sorted(p) and len(set(p)) == 4
     for fis in (nav, stat):
@@ -149,11 +153,10 @@ def test_shared_inputs_use_the_same_sets(systems):
         return {k: t.text() for k, t in systems[key].spec.inputs[name].terms.items()}
 
     assert sets("navigation", "theta_fault") == sets("static_avoidance", "theta_obs")
-    assert sets("dynamic_avoidance", "theta_obs") == sets("dynamic_avoidance", "theta_obs_v")
     for key in ("dynamic_avoidance", "necessity", "urgency"):
         assert sets(key, "breached") == sets("static_avoidance", "breached"), key
-    for key in ("static_avoidance", "dynamic_avoidance"):
-        assert sets(key, "d_boundary") == sets("navigation", "d_boundary"), key
+    assert sets("static_avoidance", "d_boundary") == {k: v for k, v in sets("navigation", "d_boundary").items()
+                                                      if k in ("VN", "N", "M", "F")}
     assert sets("static_avoidance", "delta_theta") == sets("navigation", "delta_theta")
     assert sets("necessity", "trend") == sets("urgency", "trend")
 
@@ -173,20 +176,24 @@ def test_levels_are_ordered_and_physical(systems):
     assert forward[-1] == pytest.approx(0.10, rel=0.05), "P6 cruises at the desired 0.1 m/s (contract)"
     brake = [nav[f"N{k}"] for k in range(1, 5)]
     assert brake[0] < 0 and all(a > b for a, b in zip(brake, brake[1:])), "N1..N4: braking, growing"
-    for key in ("static_avoidance", "dynamic_avoidance"):
-        c = systems[key].constants
-        for k in (1, 2, 3):
-            assert 0 < c[f"L{k}"] < c[f"L{k}E"] <= LOCK_DEG, (key, k)   # E: more steering
-        assert c["L1"] < c["L2"] < c["L3"]
-        top = 5 if key == "static_avoidance" else 3
-        for k in range(1, top + 1):
-            assert 0 < c[f"P{k}E"] < c[f"P{k}"], (key, k)               # E: less forward traction
-        assert c["N1E"] < c["N1"] < 0                                    # E: more braking
-        assert all(c[f"P{k}"] < c[f"P{k + 1}"] for k in range(1, top))
+    c = systems["static_avoidance"].constants
+    for k in (1, 2, 3):
+        assert 0 < c[f"L{k}"] < c[f"L{k}E"] <= LOCK_DEG, k                # E: more steering
+    assert c["L1"] < c["L2"] < c["L3"]
+    for k in range(1, 6):
+        assert 0 < c[f"P{k}E"] < c[f"P{k}"], k                            # E: less forward traction
+    assert c["N1E"] < c["N1"] < 0                                        # E: more braking
+    assert all(c[f"P{k}"] < c[f"P{k + 1}"] for k in range(1, 5))
+    d = systems["dynamic_avoidance"].constants                            # issue 10: the dodge tables
+    for k in (2, 3):
+        assert 0 < d[f"L{k}"] < d[f"L{k}E"] <= LOCK_DEG, k
+    assert d["L2"] < d["L3"] and d["NBE"] < d["NB"] < 0                   # E: more steering, harder braking
+    for c in (systems["static_avoidance"].constants, d):
         for k in range(1, 6):  # a traction level means the same speed in every controller
             if f"P{k}" in c:
-                assert c[f"P{k}"] == nav[f"P{k}"], (key, k)
-        assert c["N1"] == nav["N1"]
+                assert c[f"P{k}"] == nav[f"P{k}"], k
+        if "N1" in c:
+            assert c["N1"] == nav["N1"]
 
 
 def test_every_constant_has_a_unit_and_a_note():
@@ -199,17 +206,21 @@ def test_every_constant_has_a_unit_and_a_note():
 # ---------------------------------------------------------------------------------------
 # Tables 1 and 2: navigation
 # ---------------------------------------------------------------------------------------
+FRONT_HALF = ("Z", "SP", "SN", "MP", "MN")   # Table 1 columns kept as the paper's (issue 10: HP/HN below)
+
+
 def test_table1_navigation_steering(systems):
     fis = systems["navigation"]
     points, expected, where = [], [], []
     for dt, row in T.TABLE1.items():
-        for col, cell in row.items():
-            for d in T.D_BOUNDARY:  # Table 1 does not depend on d_boundary
+        for col in FRONT_HALF:
+            for d, tb in itertools.product(T.D_BOUNDARY, (0.0, 90.0, -90.0, 180.0)):
+                # Table 1 depends on neither d_boundary nor where the equipment is
                 points.append({"theta_fault": centre(fis, "theta_fault", col),
                                "delta_theta": centre(fis, "delta_theta", dt),
-                               "d_boundary": centre(fis, "d_boundary", d)})
-                expected.append(level(fis, cell, 1.0, 1.0))
-                where.append(f"delta_theta={dt}, theta_fault={col}, d_boundary={d}")
+                               "d_boundary": centre(fis, "d_boundary", d), "theta_boundary": tb})
+                expected.append(level(fis, row[col], 1.0, 1.0))
+                where.append(f"delta_theta={dt}, theta_fault={col}, d_boundary={d}, theta_boundary={tb:g}")
     check(fis, "steering", points, expected, where)
 
 
@@ -220,26 +231,59 @@ def test_table2_navigation_traction(systems):
     for ds, dts, row in T.TABLE2:
         for d, dt in itertools.product(ds, dts):
             covered.add((d, dt))
+            if (d, dt) == ("VN", "M"):
+                continue   # departure (issue 10), tested below
             for col, cell in row.items():
                 points.append({"theta_fault": centre(fis, "theta_fault", col),
                                "delta_theta": centre(fis, "delta_theta", dt),
-                               "d_boundary": centre(fis, "d_boundary", d)})
+                               "d_boundary": centre(fis, "d_boundary", d), "theta_boundary": 90.0})
                 expected.append(level(fis, cell, 1.0, 1.0))
                 where.append(f"d_boundary={d}, delta_theta={dt}, theta_fault={col}")
     assert covered == set(itertools.product(T.D_BOUNDARY, T.DELTA))
     check(fis, "traction", points, expected, where)
 
 
-def test_navigation_fault_behind_turns_instead_of_cancelling(systems):
-    """HP and HN meet at +-180: the file resolves the tie so the robot turns (left)."""
+def test_table2_on_the_boundary_with_the_fault_to_one_side_creeps_on(systems):
+    """Departure (issue 10): the paper brakes on the boundary when delta_theta is M (the fault
+    on this equipment, to one side); that stopped robots 30-40 cm short of faults they were
+    approaching at an angle. It creeps on at P1; the equipment-protection stage stops it where
+    it would advance toward the equipment."""
     fis = systems["navigation"]
-    for dt in T.DELTA:
-        x = centre(fis, "delta_theta", dt)
-        for behind in (180.0, -180.0):
-            out = fis.evaluate({"theta_fault": behind, "delta_theta": x, "d_boundary": 1.0})
-            assert out["steering"] == pytest.approx(level(fis, T.TABLE1[dt]["HP"], 1, 1))
-        just_right = fis.evaluate({"theta_fault": -179.0, "delta_theta": x, "d_boundary": 1.0})
-        assert just_right["steering"] == pytest.approx(level(fis, T.TABLE1[dt]["HN"], 1, 1))
+    for col in T.THETA7:
+        out = fis.evaluate({"theta_fault": centre(fis, "theta_fault", col), "delta_theta": centre(fis, "delta_theta", "M"),
+                            "d_boundary": 0.0, "theta_boundary": 90.0})
+        assert out["traction"] == pytest.approx(fis.constants["P1"])
+
+
+def fault_behind(fis, theta_fault, theta_boundary, d_boundary):
+    return fis.evaluate({"theta_fault": theta_fault, "delta_theta": abs((theta_fault - theta_boundary + 180) % 360 - 180),
+                         "d_boundary": d_boundary, "theta_boundary": theta_boundary})["steering"]
+
+
+def test_navigation_fault_behind_turns_at_full_lock(systems):
+    """Departure (issue 10, failure mode 3): a fault behind is turned to at L6 (the paper: L3,
+    L5 or L6 by delta_theta), toward it when no equipment is within reach of the turn."""
+    fis = systems["navigation"]
+    l6 = fis.constants["L6"]
+    for behind in (100.0, 135.0, 170.0, 180.0):
+        assert fault_behind(fis, behind, 90.0, 3.0) == pytest.approx(l6)          # equipment beyond reach
+        assert fault_behind(fis, -behind if behind != 180.0 else -179.0, 90.0, 3.0) == pytest.approx(-l6)
+
+
+def test_navigation_fault_behind_turns_away_from_equipment_within_reach(systems):
+    """Well behind (|theta_fault| >= 120) and with the equipment within a full-lock turn's reach,
+    the turn goes away from the equipment; the two preferences never average to no turn."""
+    fis = systems["navigation"]
+    l6 = fis.constants["L6"]
+    assert fault_behind(fis, 150.0, 90.0, 0.5) == pytest.approx(-l6)    # fault behind-left, wall on the left: right
+    assert fault_behind(fis, -150.0, -90.0, 0.5) == pytest.approx(l6)   # mirrored
+    assert fault_behind(fis, 150.0, -90.0, 0.5) == pytest.approx(l6)    # wall on the right: left, toward the fault
+    assert fault_behind(fis, 100.0, 90.0, 0.5) == pytest.approx(l6)     # fault abeam: toward it
+    # across the whole blend (distance and angle) the steering is a full-lock turn, never less
+    for tf in np.linspace(95, 180, 18):
+        for d in np.linspace(0.5, 1.5, 11):
+            for tb in (60.0, 90.0, 120.0, -60.0, -90.0):
+                assert abs(fault_behind(fis, float(tf), tb, float(d))) == pytest.approx(l6)
 
 
 # ---------------------------------------------------------------------------------------
@@ -295,90 +339,65 @@ def test_static_s_level(systems):
 # ---------------------------------------------------------------------------------------
 # Tables 5, 6, 7: dynamic avoidance
 # ---------------------------------------------------------------------------------------
-def _dynamic_points(fis, breached_label, cell_of, output):
-    points, expected, where = [], [], []
-    for d, obs, vel, (tf, tb) in itertools.product(T.D_BOUNDARY, T.SECTOR_ANGLE, T.SECTORS, SIGNALS):
-        cell, enhanced = cell_of(d, obs, vel)
-        points.append({"breached": centre(fis, "breached", breached_label),
-                       "theta_obs": centre(fis, "theta_obs", obs),
-                       "theta_obs_v": centre(fis, "theta_obs_v", vel),
-                       "d_boundary": centre(fis, "d_boundary", d),
-                       "theta_fault": tf, "theta_boundary": tb})
-        expected.append(level(fis, cell, tf, tb, enhanced))
-        where.append(f"breached={breached_label}, d_boundary={d}, theta_obs={obs}, theta_obs_v={vel}, "
-                     f"theta_fault={tf:g}, theta_boundary={tb:g}")
-    check(fis, output, points, expected, where)
-
-
-def _steering_cell(d, obs, vel):
-    if d in T.TABLE6_D:
-        return next(cell for vels, cell in T.TABLE6.items() if vel in vels)
-    assert d in T.TABLE5_D
-    for rows, cells in T.TABLE5:
-        if obs in rows:
-            return cells[T.SECTORS.index(vel)]
-    raise AssertionError(obs)
-
-
 def test_table5_6_tables_cover_every_sector():
     assert sorted(o for rows, _ in T.TABLE5 for o in rows) == sorted(T.SECTOR_ANGLE)
     assert sorted(v for vels in T.TABLE6 for v in vels) == sorted(T.SECTORS)
     assert all(len(cells) == 8 for _, cells in T.TABLE5)
 
 
-@pytest.mark.parametrize("breached", ["PC", "E"])
-def test_tables5_6_dynamic_steering(systems, breached):
-    fis = systems["dynamic_avoidance"]
-    _dynamic_points(fis, breached, lambda d, obs, vel: (_steering_cell(d, obs, vel), breached == "E"), "steering")
-
-
-def _traction_cell(breached, d, obs, vel):
-    if d in ("N", "VN"):
-        return T.TABLE7_EQUIPMENT[breached], False   # stated outright, no E variant
-    return T.table7_design(obs, vel), breached == "E"
+DODGE_SIDE = {"F": 0, "FL": 1, "L": 1, "BL": 1, "B": 0, "BR": -1, "R": -1, "FR": -1}
 
 
 @pytest.mark.parametrize("breached", ["PC", "E"])
-def test_table7_dynamic_traction_follows_the_principles(systems, breached):
+def test_dynamic_avoidance_steers_toward_the_way_out(systems, breached):
+    """Issue 10 (replacing Tables 5 and 6): turn toward theta_dodge, the way out of the
+    obstacle's relative path; none straight ahead or behind (speed does it there)."""
     fis = systems["dynamic_avoidance"]
-    _dynamic_points(fis, breached, lambda d, obs, vel: _traction_cell(breached, d, obs, vel), "traction")
+    c, e = fis.constants, "E" if breached == "E" else ""
+    for label, angle in T.SECTOR_ANGLE.items():
+        out = fis.evaluate({"breached": centre(fis, "breached", breached), "theta_dodge": angle})["steering"]
+        side = DODGE_SIDE[label]
+        if side == 0:
+            assert out == pytest.approx(0.0), label
+        else:
+            assert math.copysign(1.0, out) == side and abs(out) >= c["L2" + e] - TOL, (label, out)
+    assert abs(fis.evaluate({"breached": centre(fis, "breached", breached), "theta_dodge": 90.0})["steering"]) == \
+        pytest.approx(c["L3" + e])
 
 
-def test_table7_agrees_with_the_paper_scenarios(systems):
+@pytest.mark.parametrize("breached", ["PC", "E"])
+def test_dynamic_avoidance_brakes_only_when_the_way_out_is_behind(systems, breached):
+    """Issue 10 (replacing Table 7): keep moving when the way out is ahead or beside (turning
+    needs speed; slowing in front of an obstacle's path holds the robot in it), brake when
+    it is behind (let the obstacle pass); the E level brakes harder, never moves slower."""
     fis = systems["dynamic_avoidance"]
     c = fis.constants
-    for (obs, vel), what in T.TABLE7_ANCHORS.items():
-        out = fis.evaluate({"breached": centre(fis, "breached", "PC"), "theta_obs": T.SECTOR_ANGLE[obs],
-                            "theta_obs_v": T.SECTOR_ANGLE[vel], "d_boundary": 1.0,
-                            "theta_fault": 10.0, "theta_boundary": 90.0})["traction"]
-        if what == "braking":
-            assert out < 0, (obs, vel, out)
+    for label, angle in T.SECTOR_ANGLE.items():
+        out = fis.evaluate({"breached": centre(fis, "breached", breached), "theta_dodge": angle})["traction"]
+        if label in ("B", "BL", "BR"):
+            assert out == pytest.approx(c["NBE" if breached == "E" else "NB"]), label
         else:
-            assert out <= c["P1"] + TOL, (obs, vel, out)
-    # the design is mirror-symmetric left/right
-    mirror = {"F": "F", "B": "B", "FL": "FR", "FR": "FL", "L": "R", "R": "L", "BL": "BR", "BR": "BL"}
-    for obs, vel in itertools.product(T.SECTOR_ANGLE, T.SECTORS):
-        assert T.table7_design(obs, vel) == T.table7_design(mirror[obs], mirror[vel])
+            assert out >= c["P2"] - TOL, (label, out)
 
 
 def test_dynamic_s_level(systems):
+    """Paper Section 4.2.2: S level, no steering and P5, whatever the way out."""
     fis = systems["dynamic_avoidance"]
-    _dynamic_points(fis, "S", lambda d, obs, vel: (T.TABLE5_S_LEVEL, False), "steering")
-    _dynamic_points(fis, "S", lambda d, obs, vel: (T.TABLE7_S_LEVEL, False), "traction")
+    angles = np.array(list(T.SECTOR_ANGLE.values()))
+    out = fis.evaluate({"breached": np.full_like(angles, centre(fis, "breached", "S")), "theta_dodge": angles})
+    assert np.allclose(out["steering"], 0.0) and np.allclose(out["traction"], fis.constants["P5"])
 
 
 def test_sign_ties_turn_left(systems):
     """sgn(0): an obstacle dead ahead with the fault dead ahead (or the equipment dead
     ahead) must still be avoided; the paper picks a left turn in its head-on case."""
-    stat, dyn = systems["static_avoidance"], systems["dynamic_avoidance"]
+    stat = systems["static_avoidance"]
     base = {"breached": centre(stat, "breached", "PC"), "theta_obs": 0.0, "delta_theta": 90.0,
             "theta_fault": 0.0, "theta_boundary": 0.0}
     assert stat.evaluate(dict(base, d_boundary=1.0))["steering"] == pytest.approx(stat.constants["L3"])
     assert stat.evaluate(dict(base, d_boundary=0.0))["steering"] == pytest.approx(stat.constants["L3"])
-    dbase = {"breached": centre(dyn, "breached", "PC"), "theta_obs": 0.0, "theta_obs_v": 180.0,
-             "theta_fault": 0.0, "theta_boundary": 0.0}
-    assert dyn.evaluate(dict(dbase, d_boundary=1.0))["steering"] == pytest.approx(dyn.constants["L3"])
-    assert dyn.evaluate(dict(dbase, d_boundary=0.0, theta_obs_v=90.0))["steering"] == pytest.approx(dyn.constants["L3"])
+    # a moving obstacle's tie (the robot in its path) is settled before the rule file, in
+    # scenarios/preprocessing.py dodge_direction_deg (tests/test_preprocessing.py)
 
 
 # ---------------------------------------------------------------------------------------
@@ -503,6 +522,7 @@ def test_hierarchy_file():
         "fault_azimuth": "fault_azimuth.yaml", "navigation": "navigation.yaml",
         "static_avoidance": "static_avoidance.yaml", "dynamic_avoidance": "dynamic_avoidance.yaml",
         "necessity": "necessity.yaml", "urgency": "urgency.yaml",
+        "equipment_protection": "equipment_protection.yaml",   # issue 10: the last stage of every step
     }
     assert data["switching"]["avoid_threshold"] == T.T_AVOID
     sb = data["safety_boundary"]
@@ -533,14 +553,10 @@ def test_obstacle_ahead_side_does_not_flip_as_the_robot_turns(systems):
     """Z-column "steer toward the fault": written relative to the obstacle, so turning the
     robot (which shifts theta_fault and theta_obs alike) cannot flip the sign (chatter).
     With the paper's literal sgn(theta_fault) it flips as soon as theta_fault crosses 0."""
-    stat, dyn = systems["static_avoidance"], systems["dynamic_avoidance"]
+    stat = systems["static_avoidance"]
     turns = np.linspace(-8.0, 8.0, 33)       # robot heading changes, deg
     fault, obstacle = 2.0, -1.0              # fault 3 deg left of the obstacle, both ahead
     s = stat.evaluate({"breached": np.full_like(turns, centre(stat, "breached", "PC")),
                        "theta_obs": obstacle - turns, "theta_fault": fault - turns, "d_boundary": 1.0,
                        "delta_theta": 120.0, "theta_boundary": 90.0})["steering"]
     assert np.all(s > 0), s
-    d = dyn.evaluate({"breached": np.full_like(turns, centre(dyn, "breached", "PC")),
-                      "theta_obs": obstacle - turns, "theta_obs_v": 180.0 - turns,
-                      "theta_fault": fault - turns, "d_boundary": 1.0, "theta_boundary": 90.0})["steering"]
-    assert np.all(d > 0), d

@@ -78,7 +78,9 @@ def test_static_trajectory_logs_urgency_and_priority(static_run):
     rows = list(csv.DictReader((static_run / "trajectory.csv").open()))
     assert "urgency_pillar" in rows[0]
     avoiding = [r for r in rows if r["mode"] == "avoid_static"]
-    assert avoiding and all(r["priority_obstacle"] == "pillar" and float(r["necessity"]) >= 0.5 for r in avoiding)
+    # avoidance starts at T_avoid and, with the hierarchy's hysteresis, holds down to release_threshold
+    assert avoiding and float(avoiding[0]["necessity"]) >= 0.5
+    assert all(r["priority_obstacle"] == "pillar" and float(r["necessity"]) >= 0.4 for r in avoiding)
     assert all(float(r["necessity"]) < 0.5 for r in rows if r["mode"] == "navigation")
 
 
@@ -121,12 +123,11 @@ def test_a_gif_can_be_written(tmp_path):
     assert (tmp_path / "run.gif").read_bytes()[:6] in (b"GIF89a", b"GIF87a")
 
 
-@pytest.mark.xfail(strict=True, reason="after passing the obstacle on the left the robot turns back toward the "
-                                       "fault too late and its footprint touches the top equipment wall ~0.5 m left "
-                                       "of the fault: a collision (see static_obstacle.yaml)")
 def test_static_obstacle_straight_between_robot_and_fault():
+    """Was a strict xfail until issue 10: after passing the pillar on the left the robot turned
+    back toward the fault too late and touched the top equipment wall."""
     result = run(load_world(EXAMPLES / "static_obstacle.yaml", ["fault.position.x=1.5"]))
-    assert result.outcome == "arrived"
+    assert result.outcome == "arrived" and result.metrics["clean_success"]
 
 
 def test_a_protection_margin_the_controller_was_not_designed_for_is_refused():

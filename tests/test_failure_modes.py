@@ -1,0 +1,127 @@
+"""Issue 10's failure modes: each a generated world in which the controller failed before
+the fix, and the behaviour that must hold now (read from the run's metrics and log).
+
+The worlds are in tests/data/failure_modes/ (copies of `fuzzy-diag worlds generate`
+output, seed 1000, the tuning seed); each file's header says what the controller did
+there before issue 10. A property of the protection stage itself is tested on its rule
+file: no combination of the other controllers' outputs can make the robot advance toward
+equipment ahead from inside the protection boundary.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import fuzzyspec
+from fuzzy_diag.scenarios.controller import NAVIGATION
+from fuzzy_diag.scenarios.runner import run
+from fuzzy_diag.scenarios.world import load_world
+
+WORLDS = Path(__file__).resolve().parent / "data" / "failure_modes"
+RULEBASES = Path(__file__).resolve().parent.parent / "rulebases"
+CLEAN = 0.05  # m, the clean-success clearance
+
+
+def run_world(name: str):
+    return run(load_world(WORLDS / f"{name}.yaml"))
+
+
+def assert_clean(result) -> None:
+    m = result.metrics
+    assert m["outcome"] == "arrived", m["outcome"]
+    assert m["clean_success"], (m["min_equipment_clearance_m"], m["min_obstacle_clearance_m"])
+
+
+def test_protection_never_lets_the_robot_advance_toward_equipment_ahead():
+    """Inside the boundary with the equipment within 45 deg of ahead the traction is at most
+    min(traction asked for, N_CAP), whatever the other inputs (10,000 random points)."""
+    fis = fuzzyspec.load(RULEBASES / "equipment_protection.yaml")
+    cap = fis.constants["N_CAP"]
+    rng = np.random.default_rng(7)
+    n = 10_000
+    asked = rng.uniform(-0.2, 0.1, n)
+    out = fis.evaluate({
+        "d_boundary": np.zeros(n),
+        "theta_boundary": rng.uniform(-45.0, 45.0, n),
+        "delta_theta": rng.uniform(0.0, 180.0, n),
+        "theta_fault": rng.uniform(-180.0, 180.0, n),
+        "theta_obs": rng.uniform(-180.0, 180.0, n),
+        "steering_in": rng.uniform(-26.57, 26.57, n),
+        "traction_in": asked,
+    })
+    assert np.all(out["traction"] <= np.minimum(asked, cap) + 1e-12)
+
+
+def test_protection_passes_commands_through_away_from_equipment():
+    """Far from equipment the stage changes nothing (it is a backstop, not a second controller)."""
+    fis = fuzzyspec.load(RULEBASES / "equipment_protection.yaml")
+    rng = np.random.default_rng(8)
+    n = 2_000
+    asked_steer, asked_traction = rng.uniform(-25, 25, n), rng.uniform(-0.1, 0.1, n)
+    out = fis.evaluate({
+        "d_boundary": rng.uniform(0.7, 5.0, n), "theta_boundary": rng.uniform(-180, 180, n),
+        "delta_theta": rng.uniform(0, 180, n), "theta_fault": rng.uniform(-180, 180, n),
+        "theta_obs": rng.uniform(-180, 180, n), "steering_in": asked_steer, "traction_in": asked_traction,
+    })
+    np.testing.assert_allclose(out["steering"], asked_steer, atol=1e-12)
+    np.testing.assert_allclose(out["traction"], asked_traction, atol=1e-12)
+
+
+def test_1_inside_the_boundary_the_robot_does_not_creep_into_the_equipment():
+    result = run_world("1_creeps_into_equipment")
+    assert_clean(result)
+    # and wherever it was on/inside the boundary facing the equipment, it was not driving on
+    for s in result.samples:
+        d = s.decision
+        if d.d_boundary == 0.0 and abs(d.theta_boundary) <= 45.0:
+            assert d.traction <= 0.0, (s.t, d.traction)
+
+
+def test_2_at_the_boundary_near_the_fault_the_robot_stops_clear_of_the_equipment():
+    assert_clean(run_world("2_creeps_near_the_fault"))
+
+
+def test_3_facing_away_the_robot_turns_at_full_lock():
+    result = run_world("3_half_lock_turn")
+    assert_clean(result)
+    assert abs(result.samples[0].decision.theta_fault) > 135.0   # the situation of the failure: fault behind
+    turn = [s.decision.steering_deg for s in result.samples if s.t < 4.0]
+    # one way round, near full lock (L6 = 25 deg, blended a little near the wall), not L3 = 15
+    assert all(t < -20.0 for t in turn) and min(turn) <= -24.9
+
+
+def test_5_the_robot_does_not_stand_in_a_crossing_obstacles_path():
+    result = run_world("5_stops_in_a_crossing_path")
+    assert_clean(result)
+    assert not result.metrics["obstacle_contact"]
+
+
+def test_6_the_robot_does_not_turn_into_an_obstacle_coming_from_its_side():
+    result = run_world("6_turns_into_the_obstacle")
+    assert_clean(result)
+    for s in result.samples:
+        d = s.decision
+        for a in d.assessments:
+            # while avoiding it and it is on one side, closing in, the robot never drives toward it
+            if (d.mode != NAVIGATION and a.name == d.priority and a.breached < 1.0
+                    and 30.0 < abs(a.theta_obs) < 150.0 and d.traction > 0.0):
+                assert d.steering_deg * math.copysign(1.0, a.theta_obs) <= 1.0, (s.t, d.steering_deg, a.theta_obs)
+
+
+def test_7_the_mode_does_not_chatter():
+    result = run_world("7_mode_chatter")
+    assert_clean(result)
+    assert result.metrics["mode_switches"] <= 20      # 283 before the fix
+    dwell = 1.0 - 1e-9                                # switching.min_dwell_s of the shipped hierarchy
+    modes = [(s.t, s.decision.mode) for s in result.samples]
+    starts = [t for (t, m), (_, prev) in zip(modes[1:], modes) if m != prev] + [result.duration]
+    spans = [b - a for a, b in zip(starts, starts[1:])]
+    entered = [m for (t, m), (_, prev) in zip(modes[1:], modes) if m != prev]
+    # every avoidance, once entered, lasts at least the minimum dwell before navigation resumes
+    for mode, span, nxt in zip(entered, spans, entered[1:] + [None]):
+        if mode != NAVIGATION and nxt == NAVIGATION:
+            assert span >= dwell, (mode, span)
