@@ -387,6 +387,7 @@ from fuzzy_diag.cli.workflow import register as register_workflow; register_work
 from fuzzy_diag.cli.codegen import register as register_codegen; register_codegen(app)  # noqa: E402,E702 codegen
 from fuzzy_diag.cli.schema import register as register_schema; register_schema(app)  # noqa: E402,E702 schema
 from fuzzy_diag.cli.worlds import register as register_worlds; register_worlds(app)  # noqa: E402,E702 worlds generate / evaluate
+from fuzzy_diag.cli.tune import register as register_tune; register_tune(app)  # noqa: E402,E702 tune
 
 
 def main() -> None:  # pragma: no cover - console entry point
