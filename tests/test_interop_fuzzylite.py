@@ -9,6 +9,7 @@ a few 1e-6 on the rule bases at resolution 1001.
 
 from __future__ import annotations
 
+import re
 import textwrap
 from pathlib import Path
 
@@ -28,14 +29,37 @@ MAMDANI_TOLERANCE = 1e-4  # fraction of the output range
 
 def fuzzylite_outputs(fis: fuzzyspec.FuzzySystem, fll: str, points: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     engine = fl.FllImporter().from_string(fll)
+    if SCALAR_ONLY_FUNCTIONS.search(fll):
+        return _point_by_point(fis, engine, points)
     for name, values in points.items():
         engine.input_variable(name).value = values
     engine.process()
     return {name: np.asarray(engine.output_variable(name).value, dtype=float) for name in fis.output_names}
 
 
+# pyfuzzylite's Function elements min and max are Python's built-ins (its factory says so: they
+# are variadic), which refuse arrays; an FLL that uses them is evaluated one point at a time,
+# on the first SCALAR_SAMPLES points (fuzzylite's Function term takes ~10 ms a point).
+SCALAR_SAMPLES = 400
+SCALAR_ONLY_FUNCTIONS = re.compile(r"\b(min|max)\(")
+
+
+def _point_by_point(fis, engine, points):
+    n = len(next(iter(points.values())))
+    out = {name: np.empty(n) for name in fis.output_names}
+    for i in range(n):
+        for name, values in points.items():
+            engine.input_variable(name).value = float(values[i])
+        engine.process()
+        for name in fis.output_names:
+            out[name][i] = np.asarray(engine.output_variable(name).value, dtype=float).item()
+    return out
+
+
 def assert_agrees_with_fuzzylite(fis: fuzzyspec.FuzzySystem, points: dict[str, np.ndarray]) -> dict[str, float]:
     fll = interop.export_text(fis, "fll")
+    if SCALAR_ONLY_FUNCTIONS.search(fll):
+        points = {name: values[:SCALAR_SAMPLES] for name, values in points.items()}
     ours = fis.evaluate(points)
     theirs = fuzzylite_outputs(fis, fll, points)
     differences = {}

@@ -37,7 +37,8 @@ def assert_scalar_bits(fis, x, step=1):
 def test_every_shipped_rule_file_gives_the_scalar_bits(path, monkeypatch):
     fis = fuzzyspec.load(path)
     assert_scalar_bits(fis, points(fis, 1500, seed=3))
-    assert (fis._batch_path.sparse is not None) == (path.stem == "dynamic_avoidance")  # where it pays
+    # Which files take the sparse path by default is a cost decision (WORTH_IT), checked on the
+    # synthetic grids below; here every file must give the scalar bits on either path.
     monkeypatch.setattr(sparse_path, "WORTH_IT", 1)  # the sparse path wherever it can be built
     forced = fuzzyspec.load(path)
     assert_scalar_bits(forced, points(forced, 1500, seed=4))
