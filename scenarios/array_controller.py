@@ -8,10 +8,15 @@ numpy's functions of the same rounding. tests/test_lockstep.py holds this contro
 :class:`~.controller.HierarchicalController` decision for decision, through the
 lockstep runner, on every Section 6 scenario and on generated worlds: a change to one
 that is not made to the other fails there.
+
+The controller's state (the switching mode and since when, the dodge side committed per
+robot and obstacle) is kept per robot, indexed by the robot's slot in its batch
+(``Sensed.rows``), so that robots can leave the batch without moving anyone's memory.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,22 +29,34 @@ from .sensing import MICROPHONES
 MODES = (NAVIGATION, AVOID_STATIC, AVOID_DYNAMIC)   # mode codes 0, 1, 2
 NAV, STATIC, DYNAMIC = range(3)
 SCALAR_UP_TO = 8  # points below which a rule file is evaluated point by point (measured crossover: 8–16)
+CLEARANCE_SAMPLES = 41  # preprocessing.predicted_clearance_m's default
+HYPOT_CANDIDATE_M = 1e-9  # np.hypot and math.hypot differ by an ulp at most (~1e-15 m here): far more than enough
 
 
 @dataclass
 class Sensed:
     """What N robots perceive at one instant (the arrays of :class:`~.sensing.Perception`)."""
 
+    t: float                       # the instant (s): the switching dwell
+    rows: np.ndarray               # (N,) each robot's slot in the batch: its place in the controller's memory
+    centre_x: np.ndarray           # (N,) own footprint centre, world
+    centre_y: np.ndarray
+    footprint_length: np.ndarray   # (N,)
+    footprint_width: np.ndarray
     heading: np.ndarray            # (N,) own heading, world
     velocity_x: np.ndarray         # (N,) own velocity, world
     velocity_y: np.ndarray
     intensities: np.ndarray        # (N, 16) normalised, contract order
     boundary_distance: np.ndarray  # (N,) to the protection boundary
-    equipment_bearing: np.ndarray  # (N,) rad, robot frame
+    wall_distance: np.ndarray      # (N, W) centre to each equipment wall, equipment order; +inf for padding
+    wall_bearing: np.ndarray       # (N, W) rad, robot frame
     present: np.ndarray            # (N, M) obstacle slots that hold an obstacle
     name_rank: np.ndarray          # (N, M) order of the obstacles' names (priority ties)
+    obstacle_x: np.ndarray         # (N, M) world position
+    obstacle_y: np.ndarray
     obstacle_vx: np.ndarray        # (N, M) world velocity
     obstacle_vy: np.ndarray
+    obstacle_radius: np.ndarray    # (N, M)
     centre_distance: np.ndarray    # (N, M)
     clearance: np.ndarray          # (N, M) footprint to obstacle surface
     obstacle_bearing: np.ndarray   # (N, M) rad, robot frame
@@ -56,8 +73,9 @@ class Decisions:
     delta_theta: np.ndarray
     priority: np.ndarray           # (N,) obstacle slot, −1 for none
     necessity: np.ndarray
-    steering_deg: np.ndarray
+    steering_deg: np.ndarray       # after equipment protection
     traction: np.ndarray
+    mode_traction: np.ndarray      # the mode's controller's, before protection
     moving: np.ndarray
     distance: np.ndarray
     safety_radius: np.ndarray
@@ -67,9 +85,11 @@ class Decisions:
     trend: np.ndarray
     block: np.ndarray
     urgency: np.ndarray
+    dodge: np.ndarray
 
+    # ObstacleAssessment's fields after its name, in its order
     OBSTACLE_FIELDS = ("moving", "distance", "safety_radius", "breached", "theta_obs", "theta_obs_v", "trend",
-                       "block", "urgency")
+                       "block", "urgency", "dodge")
 
     def decision(self, n: int, names: tuple[str, ...]) -> Decision:
         """Robot ``n``'s decision as the one-robot controller's object (``names``: its obstacles)."""
@@ -78,27 +98,36 @@ class Decisions:
         p = int(self.priority[n])
         return Decision(MODES[int(self.mode[n])], float(self.theta_fault[n]), float(self.theta_boundary[n]),
                         float(self.d_boundary[n]), float(self.delta_theta[n]), names[p] if p >= 0 else None,
-                        float(self.necessity[n]), assessments, float(self.steering_deg[n]), float(self.traction[n]))
+                        float(self.necessity[n]), assessments, float(self.steering_deg[n]), float(self.traction[n]),
+                        float(self.mode_traction[n]))
 
 
 class ArrayController:
-    def __init__(self, hierarchy: Hierarchy):
+    def __init__(self, hierarchy: Hierarchy, n_robots: int, n_obstacles: int):
         self.h = hierarchy
         self.systems = hierarchy.systems
         self.r_safe_static = HierarchicalController(hierarchy).r_safe_static
+        # HierarchicalController's state, per robot slot: the mode, since when (nan: not
+        # yet), and the side of each moving obstacle's path chosen (+1/−1, 0: none)
+        self.mode = np.full(n_robots, NAV)
+        self.since = np.full(n_robots, np.nan)
+        self.sides = np.zeros((n_robots, n_obstacles), dtype=np.int8)
 
     def decide(self, p: Sensed) -> tuple[np.ndarray, np.ndarray, Decisions]:
         """Commanded acceleration and wheel angle (rad), and the decisions behind them."""
         n = len(p.heading)
         theta_fault = self._run("fault_azimuth", {"I_" + m: p.intensities[:, j] for j, m in enumerate(MICROPHONES)},
                                 n)["theta_fault"]
-        theta_boundary = np.degrees(p.equipment_bearing)
+        theta_boundary = self._equipment_bearing(p)
         nav = {"theta_fault": theta_fault, "theta_boundary": theta_boundary,
                "delta_theta": pre.delta_theta_deg(theta_fault, theta_boundary), "d_boundary": p.boundary_distance}
-        o = self._assess(p, theta_fault)
-        priority, necessity, mode = self._choose(o, p)
+        o = self._assess(p, nav)
+        priority, necessity = self._choose(o, p)
         rows = np.arange(n)
-        chosen = {k: o[k][rows, np.maximum(priority, 0)] for k in ("breached", "theta_obs", "theta_obs_v")}
+        slot = np.maximum(priority, 0)
+        mode = self._switch(p, priority, necessity, o["moving"][rows, slot])
+        chosen = {k: o[k][rows, slot] for k in ("breached", "theta_obs", "theta_obs_v")}
+        chosen["theta_dodge"] = o["dodge"][rows, slot]
         steering, traction = np.zeros(n), np.zeros(n)
         for code, role in ((NAV, "navigation"), (STATIC, "static_avoidance"), (DYNAMIC, "dynamic_avoidance")):
             mine = np.flatnonzero(mode == code)
@@ -109,13 +138,35 @@ class ArrayController:
                 values.update({k: v[mine] for k, v in chosen.items()})
             out = self._run(role, values, mine.size)
             steering[mine], traction[mine] = out["steering"], out["traction"]
+        guarded = self._run("equipment_protection", dict(nav, steering_in=steering, traction_in=traction,
+                                                         theta_obs=np.where(mode == NAV, 180.0, chosen["theta_obs"])), n)
         decisions = Decisions(mode, theta_fault, theta_boundary, nav["d_boundary"], nav["delta_theta"], priority,
-                              necessity, steering, traction, **o)
-        return traction, np.radians(steering), decisions
+                              necessity, guarded["steering"], guarded["traction"], traction, **o)
+        return guarded["traction"], np.radians(guarded["steering"]), decisions
 
-    def _assess(self, p: Sensed, theta_fault: np.ndarray) -> dict[str, np.ndarray]:
+    def _equipment_bearing(self, p: Sensed) -> np.ndarray:
+        """:func:`preprocessing.equipment_bearing_deg` for N robots. The walls are taken
+        nearest first, equals in equipment order, as the one-robot sensing lists them:
+        the blend then sums in the same order, to the same bits."""
+        order = np.argsort(p.wall_distance, axis=1, kind="stable")
+        d = np.take_along_axis(p.wall_distance, order, axis=1)
+        bearing = np.degrees(np.take_along_axis(p.wall_bearing, order, axis=1))
+        blend = self.h.spec.equipment.bearing_blend_m
+        if blend <= 0.0:
+            return bearing[:, 0]
+        nearest = d[:, 0]
+        sx, sy = np.zeros(len(d)), np.zeros(len(d))
+        for k in range(d.shape[1]):
+            real = np.isfinite(d[:, k])
+            w = np.exp(-(np.where(real, d[:, k], nearest) - nearest) / blend)
+            b = np.radians(bearing[:, k])
+            sx = np.where(real, sx + w * np.cos(b), sx)
+            sy = np.where(real, sy + w * np.sin(b), sy)
+        return np.degrees(np.arctan2(sy, sx))
+
+    def _assess(self, p: Sensed, nav: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         """:meth:`HierarchicalController.obstacle_inputs` for every (robot, obstacle) slot."""
-        s, sw = self.h.safety, self.h.switching
+        s, sw, mo = self.h.safety, self.h.switching, self.h.spec.moving_obstacles
         vx, vy = p.obstacle_vx, p.obstacle_vy
         moving = np.sqrt(vx * vx + vy * vy) >= sw.moving_speed_threshold_mps
         distance = p.clearance if s.distance == "clearance" else p.centre_distance
@@ -124,38 +175,97 @@ class ArrayController:
         v_rel = np.sqrt(rx * rx + ry * ry)
         radius = np.where(moving, pre.dynamic_safety_radius_m(self.r_safe_static, s.k_s, v_rel, s.a_max_mps2),
                           self.r_safe_static)
+        intended = (s.v_max_mps * np.cos(p.heading), s.v_max_mps * np.sin(p.heading))
+        own = intended if mo.relative_to == "intended_motion" else (p.velocity_x, p.velocity_y)
         heading = p.heading[:, None]
-        trend = np.where(moving, pre.dynamic_trend_deg(_direction_deg(rx, ry, heading), theta_obs),
-                         pre.static_trend_deg(theta_obs))
+        theta_rel_v = _direction_deg(vx - own[0][:, None], vy - own[1][:, None], heading)
+        trend = np.where(moving, pre.dynamic_trend_deg(theta_rel_v, theta_obs), pre.static_trend_deg(theta_obs))
         theta_obs_v = np.where(moving, _direction_deg(vx, vy, heading), 0.0)
+        block = pre.block_angle_deg(nav["theta_fault"][:, None], theta_obs)
+        if mo.block == "collision_course":
+            block = np.where(moving, pre.collision_course_deg(trend), block)
         breached = np.maximum(0.0, distance) / radius
-        block = pre.block_angle_deg(theta_fault[:, None], theta_obs)
+        dodge = self._dodge(p, nav, moving & p.present, intended)
         urgency = np.zeros(breached.shape)
         pairs = np.nonzero(p.present)
         if pairs[0].size:
             urgency[pairs] = self._run("urgency", {"breached": breached[pairs], "trend": trend[pairs],
                                                    "block": block[pairs]}, pairs[0].size)["urgency"]
         return {"moving": moving, "distance": distance, "safety_radius": radius, "breached": breached,
-                "theta_obs": theta_obs, "theta_obs_v": theta_obs_v, "trend": trend, "block": block, "urgency": urgency}
+                "theta_obs": theta_obs, "theta_obs_v": theta_obs_v, "trend": trend, "block": block, "urgency": urgency,
+                "dodge": dodge}
 
-    def _choose(self, o: dict[str, np.ndarray], p: Sensed) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The priority obstacle (most urgent; ties: smaller breached level, then name),
-        the necessity of avoiding it, and each robot's mode."""
+    def _dodge(self, p: Sensed, nav: dict[str, np.ndarray], moving: np.ndarray,
+               intended: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+        """:func:`preprocessing.dodge_direction_deg` for every moving (robot, obstacle) pair
+        (0 elsewhere), each robot's committed sides read and updated as the controller does."""
+        mo = self.h.spec.moving_obstacles
+        dodge = np.zeros(moving.shape)
+        r, m = np.nonzero(moving)
+        if r.size == 0:
+            return dodge
+        heading = p.heading[r]
+        px, py = p.centre_x[r] - p.obstacle_x[r, m], p.centre_y[r] - p.obstacle_y[r, m]
+        ovx, ovy = p.obstacle_vx[r, m], p.obstacle_vy[r, m]
+        go_x, go_y = ovx - intended[0][r], ovy - intended[1][r]
+        shape = (p.obstacle_radius[r, m], p.footprint_length[r], p.footprint_width[r], mo.dodge_horizon_s)
+        go = _predicted_clearance(px, py, go_x, go_y, heading, *shape)
+        stand = _predicted_clearance(px, py, ovx, ovy, heading, *shape)
+        needed = mo.dodge_clearance_m
+        stop = (go < needed) & ((stand >= needed) | (stand > np.maximum(go, 0.0)))
+        ux, uy = np.where(stop, ovx, go_x), np.where(stop, ovy, go_y)
+        speed = _math_hypot(ux, uy)
+        still = speed < 1e-9
+        committed = self.sides[p.rows[r], m]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            miss = (ux * py - uy * px) / speed
+        left = pre.wrap_deg(np.degrees(np.arctan2(ux, -uy) - heading))
+        right = pre.wrap_deg(left + 180.0)
+        side = np.where(np.abs(miss) > mo.dodge_tie_m, np.where(miss > 0, 1, -1), committed).astype(np.int8)
+        wall_near = nav["d_boundary"][r] < mo.dodge_wall_near_m
+        for j in np.flatnonzero((side == 0) & ~still):  # a tie and no side yet: rare, point by point
+            k = r[j]
+            ways = {1: float(left[j]), -1: float(right[j])}
+            side[j] = max(ways, key=lambda w: pre._dodge_preference(ways[w], float(nav["theta_fault"][k]),
+                                                                    float(nav["theta_boundary"][k]), bool(wall_near[j])))
+        dodge[r, m] = np.where(still, pre.wrap_deg(np.degrees(np.arctan2(py, px) - heading)),
+                               np.where(side == 1, left, right))
+        self.sides[p.rows[r], m] = np.where(still, np.where(committed != 0, committed, 1), side)
+        return dodge
+
+    def _choose(self, o: dict[str, np.ndarray], p: Sensed) -> tuple[np.ndarray, np.ndarray]:
+        """The priority obstacle (most urgent; ties: smaller breached level, then name) and
+        the necessity of avoiding it."""
         n = len(p.heading)
         urgency = np.where(p.present, o["urgency"], -np.inf)
         tied = p.present & (urgency == urgency.max(axis=1, keepdims=True))
         breached = np.where(tied, o["breached"], np.inf)
         tied &= breached == breached.min(axis=1, keepdims=True)
         priority = np.where(p.present.any(axis=1), np.argmin(np.where(tied, p.name_rank, np.iinfo(np.intp).max), axis=1), -1)
-        necessity, mode = np.zeros(n), np.full(n, NAV)
+        necessity = np.zeros(n)
         some = np.flatnonzero(priority >= 0)
         if some.size:
             k = priority[some]
             necessity[some] = self._run("necessity", {"breached": o["breached"][some, k], "trend": o["trend"][some, k],
                                                       "block": o["block"][some, k]}, some.size)["necessity"]
-            avoid = necessity[some] >= self.h.switching.avoid_threshold
-            mode[some[avoid]] = np.where(o["moving"][some[avoid], k[avoid]], DYNAMIC, STATIC)
-        return priority, necessity, mode
+        return priority, necessity
+
+    def _switch(self, p: Sensed, priority: np.ndarray, necessity: np.ndarray, moving: np.ndarray) -> np.ndarray:
+        """:meth:`HierarchicalController._switch` for N robots: each robot's mode this step
+        (``moving``: whether its priority obstacle moves)."""
+        sw = self.h.switching
+        rows = p.rows
+        mode, since = self.mode[rows], self.since[rows]
+        has = priority >= 0
+        threshold = np.where(mode != NAV, sw.release_threshold, sw.avoid_threshold)
+        wanted = np.where(has & (necessity >= threshold), np.where(moving, DYNAMIC, STATIC), NAV)
+        fresh = np.isnan(since)
+        dwelt = fresh | (p.t - np.where(fresh, p.t, since) >= sw.min_dwell_s - 1e-9)
+        change = (wanted != mode) & ((wanted != NAV) | dwelt | ~has)
+        self.mode[rows] = np.where(change, wanted, mode)
+        self.since[rows] = np.where(change | fresh, p.t, since)
+        self.sides[rows[change & (wanted == NAV)]] = 0  # back in navigation: the sides are chosen afresh
+        return self.mode[rows]
 
     def _run(self, role: str, values: dict[str, np.ndarray], n: int) -> dict[str, np.ndarray]:
         """One rule file for ``n`` points, with exactly the inputs and signals it declares.
@@ -174,3 +284,30 @@ class ArrayController:
 def _direction_deg(vx: np.ndarray, vy: np.ndarray, heading: np.ndarray) -> np.ndarray:
     """:func:`preprocessing.velocity_direction_deg` over arrays."""
     return pre.wrap_deg(np.degrees(np.arctan2(vy, vx) - heading))
+
+
+def _math_hypot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """``math.hypot`` element by element: preprocessing uses it, and numpy's hypot rounds
+    differently in about one case in a hundred (scenarios/geometry.py)."""
+    return np.array(list(map(math.hypot, x.tolist(), y.tolist())), dtype=float)
+
+
+def _predicted_clearance(px: np.ndarray, py: np.ndarray, vx: np.ndarray, vy: np.ndarray, heading: np.ndarray,
+                         radius: np.ndarray, length: np.ndarray, width: np.ndarray, horizon_s: float) -> np.ndarray:
+    """:func:`preprocessing.predicted_clearance_m` for P pairs at once: (px, py) robot minus
+    obstacle, (vx, vy) the obstacle's velocity relative to the robot, all (P,)."""
+    c, s_ = np.cos(heading), np.sin(heading)
+    qx, qy = -px, -py
+    x0, y0 = qx * c + qy * s_, -qx * s_ + qy * c
+    wx, wy = vx * c + vy * s_, -vx * s_ + vy * c
+    t = horizon_s * np.arange(CLEARANCE_SAMPLES) / (CLEARANCE_SAMPLES - 1)
+    dx = np.abs(x0[:, None] + wx[:, None] * t) - (length / 2.0)[:, None]
+    dy = np.abs(y0[:, None] + wy[:, None] * t) - (width / 2.0)[:, None]
+    ex, ey = np.maximum(dx, 0.0), np.maximum(dy, 0.0)
+    inside = np.minimum(np.maximum(dx, dy), 0.0)
+    gap = np.hypot(ex, ey) + inside - radius[:, None]
+    # The samples that may be the least, off a face (both legs non-zero: where the two
+    # hypots can differ), again with math.hypot; the rest are larger whichever is used.
+    i, j = np.nonzero((gap <= gap.min(axis=1, keepdims=True) + HYPOT_CANDIDATE_M) & (ex > 0.0) & (ey > 0.0))
+    gap[i, j] = _math_hypot(ex[i, j], ey[i, j]) + inside[i, j] - radius[i]
+    return gap.min(axis=1)

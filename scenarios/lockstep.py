@@ -32,7 +32,8 @@ from .world import World
 
 NOISE_BLOCK = 64  # steps of microphone noise drawn at once (the same stream as one by one)
 SAMPLE_FIELDS = ("x", "y", "heading", "speed", "steering", "acceleration_cmd", "steering_cmd")
-DECISION_FIELDS = ("theta_fault", "theta_boundary", "d_boundary", "delta_theta", "necessity", "steering_deg", "traction")
+DECISION_FIELDS = ("theta_fault", "theta_boundary", "d_boundary", "delta_theta", "necessity", "steering_deg", "traction",
+                   "mode_traction")
 
 
 # -- what a run keeps ------------------------------------------------------------------------
@@ -151,11 +152,11 @@ class _Batch:
     def __init__(self, worlds: list[World], hierarchy: Hierarchy, keep_samples: bool):
         self.worlds = worlds
         self.cells = CellArrays.of(worlds)
-        self.controller = ArrayController(hierarchy)
+        n, m = self.cells.radius.shape
+        self.controller = ArrayController(hierarchy, n, m)
         self.plan = step_plan(worlds[0].profile, self.cells.step, MAX_SUBSTEP_S)
         starts = [Robot.at_centre(w.profile, *w.start).state for w in worlds]
         self.state = tuple(np.array([getattr(s, f) for s in starts]) for f in ("x", "y", "heading", "speed", "steering"))
-        n, m = self.cells.radius.shape
         self.rows = np.arange(n)                 # batch index of each running world
         self.recorder = _Recorder(n, int(self.cells.n_steps.max()), m, keep_samples)
         self.rngs = [np.random.default_rng(w.seed) for w in worlds]
@@ -178,12 +179,13 @@ class _Batch:
         return geometry.Rectangles(x + off * c, y + off * s, c, s, cells.profiles.length / 2.0, cells.profiles.width / 2.0)
 
     def _around(self, cells: CellArrays, body: geometry.Rectangles, t: float):
-        """Obstacles at time t seen from ``body``, and the footprint's clearances."""
+        """Obstacles at time t seen from ``body`` (velocity, centre distance, clearance,
+        bearing, position), and the footprint's clearances."""
         ox, oy, vx, vy = cells.motion.at(np.full(len(self.rows), t))
         centre_distance, clearance, bearing = sensing.observe_obstacles_arrays(body, self.state[2], ox, oy, cells.radius)
         equipment = sensing.equipment_clearance_arrays(body, cells.walls_ax, cells.walls_ay, cells.walls_bx,
                                                        cells.walls_by, cells.walls_present)
-        return (vx, vy, centre_distance, clearance, bearing), equipment
+        return (vx, vy, centre_distance, clearance, bearing, ox, oy), equipment
 
     def _normals(self, cells: CellArrays, k: int) -> np.ndarray | None:
         noisy = cells.noise > 0.0
@@ -195,16 +197,18 @@ class _Batch:
                 self.normals[n] = self.rngs[n].standard_normal((NOISE_BLOCK, len(sensing.MICROPHONES)))
         return self.normals[self.rows, block]
 
-    def _sense(self, cells: CellArrays, body: geometry.Rectangles, seen, k: int) -> Sensed:
+    def _sense(self, cells: CellArrays, body: geometry.Rectangles, seen, t: float, k: int) -> Sensed:
         heading, speed = self.state[2], self.state[3]
         raw = sensing.sound_intensities_arrays(body.cx, body.cy, heading, cells.fault_x, cells.fault_y, cells.strength,
                                                cells.noise, self._normals(cells, k))
-        _, boundary, bearing, _ = sensing.nearest_equipment_arrays(body.cx, body.cy, heading, cells.walls_ax,
-                                                                   cells.walls_ay, cells.walls_bx, cells.walls_by,
-                                                                   cells.walls_present, cells.margin)
-        vx, vy, centre_distance, clearance, bearing_obs = seen
-        return Sensed(heading, speed * body.cos, speed * body.sin, sensing.normalised_arrays(raw), boundary, bearing,
-                      cells.obstacles_present, cells.name_rank, vx, vy, centre_distance, clearance, bearing_obs)
+        walls, bearings = sensing.equipment_walls_arrays(body.cx, body.cy, heading, cells.walls_ax, cells.walls_ay,
+                                                         cells.walls_bx, cells.walls_by, cells.walls_present)
+        boundary = np.maximum(0.0, walls.min(axis=1) - cells.margin)  # sensing.nearest_equipment's boundary_distance
+        vx, vy, centre_distance, clearance, bearing_obs, ox, oy = seen
+        return Sensed(t, self.rows, body.cx, body.cy, cells.profiles.length, cells.profiles.width, heading,
+                      speed * body.cos, speed * body.sin, sensing.normalised_arrays(raw), boundary, walls, bearings,
+                      cells.obstacles_present, cells.name_rank, ox, oy, vx, vy, cells.radius, centre_distance,
+                      clearance, bearing_obs)
 
     # -- the run ---------------------------------------------------------------------------
     def run(self) -> None:
@@ -217,7 +221,7 @@ class _Batch:
         k = 0
         while self.rows.size:
             t = 0.0 if k == 0 else k * step
-            acceleration, steering, decisions = self.controller.decide(self._sense(cells, body, seen, k))
+            acceleration, steering, decisions = self.controller.decide(self._sense(cells, body, seen, t, k))
             acceleration, steering = limit_arrays(cells.profiles, acceleration, steering)
             x, y, heading, speed, wheel = self.state
             self.recorder.record(k, self.rows, {"x": body.cx, "y": body.cy, "heading": heading, "speed": speed,

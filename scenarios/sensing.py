@@ -217,20 +217,29 @@ def normalised_arrays(intensities: np.ndarray) -> np.ndarray:
     return intensities / peak[:, None]
 
 
+def equipment_walls_arrays(cx: np.ndarray, cy: np.ndarray, heading: np.ndarray, ax: np.ndarray, ay: np.ndarray,
+                           bx: np.ndarray, by: np.ndarray, present: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The :class:`WallView` of every equipment wall for N robots against (N, W) walls
+    (``present`` marks the real ones): distance (+inf for padding) and bearing, each
+    (N, W), in each world's equipment order (not sorted)."""
+    px, py = geometry.closest_point_on_segment_arrays(cx[:, None], cy[:, None], ax, ay, bx, by)
+    dx, dy = px - cx[:, None], py - cy[:, None]
+    distance = np.where(present, np.sqrt(dx * dx + dy * dy), np.inf)
+    bearing = (np.arctan2(dy, dx) - heading[:, None] + np.pi) % (2.0 * np.pi) - np.pi
+    return distance, bearing
+
+
 def nearest_equipment_arrays(cx: np.ndarray, cy: np.ndarray, heading: np.ndarray, ax: np.ndarray, ay: np.ndarray,
                              bx: np.ndarray, by: np.ndarray, present: np.ndarray, margin: np.ndarray
                              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """:func:`nearest_equipment` for N robots against (N, W) walls (``present`` marks the
     real ones, in each world's equipment order): distance, boundary distance, bearing
     and the index of the nearest wall (the first of equals, as the loop keeps it)."""
-    px, py = geometry.closest_point_on_segment_arrays(cx[:, None], cy[:, None], ax, ay, bx, by)
-    dx, dy = px - cx[:, None], py - cy[:, None]
-    d = np.where(present, np.sqrt(dx * dx + dy * dy), np.inf)
+    d, bearings = equipment_walls_arrays(cx, cy, heading, ax, ay, bx, by, present)
     nearest = np.argmin(d, axis=1)
     rows = np.arange(len(cx))
     distance = d[rows, nearest]
-    bearing = (np.arctan2(dy[rows, nearest], dx[rows, nearest]) - heading + np.pi) % (2.0 * np.pi) - np.pi
-    return distance, np.maximum(0.0, distance - margin), bearing, nearest
+    return distance, np.maximum(0.0, distance - margin), bearings[rows, nearest], nearest
 
 
 def equipment_clearance_arrays(body: geometry.Rectangles, ax, ay, bx, by, present: np.ndarray) -> np.ndarray:

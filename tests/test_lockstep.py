@@ -38,7 +38,14 @@ def paper_runs(controller):
 def test_every_section_6_scenario_runs_the_same_in_lockstep(paper_runs):
     for one, many in zip(*paper_runs):
         assert_same_run(one, many)
-    assert {r.outcome for r in paper_runs[0]} == {"arrived"}  # what reproduce reports
+    assert "arrived" in {r.outcome for r in paper_runs[0]}
+
+
+def test_every_section_6_scenario_arrives(paper_runs):
+    # the controller's claim (what reproduce reports), not the lockstep runner's: kept
+    # apart so that a controller change that costs a scenario does not read as a port bug
+    missed = {r.world.name: r.outcome for r in paper_runs[0] if r.outcome != "arrived"}
+    assert not missed
 
 
 def test_lockstep_samples_and_trajectory_files_are_the_one_robot_runners(paper_runs, tmp_path):
