@@ -12,21 +12,14 @@ from typing import Optional
 
 import typer
 
+import fuzzyspec
 from fuzzyspec import interop
+from fuzzyspec.output_files import check_target, write_text
 
 
 class Format(str, Enum):
     fll = "fll"
     fis = "fis"
-
-
-def writable(path: Path, force: bool, bad_input: type[Exception]) -> Path:
-    """``path`` if it may be written: new, or ``--force`` given (and not a folder)."""
-    if path.is_dir():
-        raise bad_input(f"{path} is a folder, not a file")
-    if path.exists() and not force:
-        raise bad_input(f"{path} exists; not overwriting it (give --force to replace it)")
-    return path
 
 
 def read_text(path: Path, bad_input: type[Exception]) -> str:
@@ -40,7 +33,7 @@ def read_text(path: Path, bad_input: type[Exception]) -> str:
 
 def register(app: typer.Typer) -> None:
     """Add the ``export`` and ``import`` commands to ``app``."""
-    from fuzzy_diag.cli.main import BadInput, friendly, load_rule_file
+    from fuzzy_diag.cli.main import BadInput, friendly, resolve_rule_file
 
     @app.command("export")
     @friendly
@@ -51,12 +44,14 @@ def register(app: typer.Typer) -> None:
         force: bool = typer.Option(False, "--force", help="Overwrite OUT if it exists."),
     ) -> None:
         """Write a rule file as fuzzylite FLL or MATLAB FIS; refuse, by rule, what the format cannot say."""
-        text = interop.export_text(load_rule_file(file), to.value)
+        source = resolve_rule_file(file)
+        if out is not None:
+            check_target(out, force=force, inputs=(source,))
+        text = interop.export_text(fuzzyspec.load(source), to.value)
         if out is None:
             typer.echo(text, nl=False)
             return
-        writable(out, force, BadInput).write_text(text, encoding="utf-8")
-        typer.echo(f"wrote {out}", err=True)
+        typer.echo(f"wrote {write_text(out, text, force=force, inputs=(source,))}", err=True)
 
     @app.command("import")
     @friendly
@@ -73,7 +68,6 @@ def register(app: typer.Typer) -> None:
         target = out or file.with_suffix(".yaml")
         if target.resolve() == file.resolve():
             raise BadInput(f"{target} is the input file; choose another -o")
-        writable(target, force, BadInput)
+        check_target(target, force=force, inputs=(file,))
         text = interop.import_text(read_text(file, BadInput), kind, str(file))
-        target.write_text(text, encoding="utf-8")
-        typer.echo(f"wrote {target}")
+        typer.echo(f"wrote {write_text(target, text, force=force, inputs=(file,))}")

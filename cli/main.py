@@ -16,7 +16,7 @@ import typer
 import fuzzyspec
 from fuzzy_diag import rulebases
 from fuzzyspec import EvaluationError, SpecError, builtins
-from fuzzyspec.output_files import OutputError
+from fuzzyspec.output_files import OutputError, OutputFolder, check_target
 
 app = typer.Typer(
     name="fuzzy-diag",
@@ -68,6 +68,8 @@ def friendly(command: F) -> F:
             fail(f"error: {exc}")
         except OutputError as exc:  # an output that may not be written (fuzzyspec/output_files.py)
             fail(f"error: {exc}" if "\n" not in str(exc) else f"errors:\n  {str(exc).replace(chr(10), chr(10) + '  ')}")
+        except OSError as exc:  # one the commands did not foresee (reading an input, say): still one line
+            fail(f"error: {exc.filename or 'a file'}: {exc.strerror or exc}")
 
     return wrapper  # type: ignore[return-value]
 
@@ -195,12 +197,13 @@ def evaluate(
 def plot_mf(
     file: str = typer.Argument(..., help="Rule file (path or builtin:NAME)."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", help="Image file (default NAME_mf.png)."),
+    force: bool = typer.Option(False, "--force", help="Replace the image if it exists."),
 ) -> None:
     """Draw every membership function of a rule file."""
     fis = load_rule_file(file)
-    path = image_path(out or Path(f"{fis.name}_mf.png"))
+    path = check_target(image_path(out or Path(f"{fis.name}_mf.png")), force=force)
     plots = _plots()
-    typer.echo(f"wrote {plots.save(plots.membership_figure(fis), path)}")
+    typer.echo(f"wrote {plots.save(plots.membership_figure(fis), path, force=force)}")
 
 
 @plot_app.command("surface")
@@ -212,6 +215,7 @@ def plot_surface(
     output: str = typer.Option(..., "--output", help="Output to draw."),
     assignments: list[str] = typer.Option([], "--set", "-s", help="Fixed value of another input or signal, NAME=VALUE."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", help="Image file (default NAME_OUTPUT.png)."),
+    force: bool = typer.Option(False, "--force", help="Replace the image if it exists."),
 ) -> None:
     """Draw one output over two inputs, the others fixed (like gensurf)."""
     fis = load_rule_file(file)
@@ -220,9 +224,9 @@ def plot_surface(
     missing = [n for n in fis.input_names + fis.signal_names if n not in fixed and n not in (x, y)]
     if missing:
         raise BadInput(f"{fis.source}: give a fixed value for {', '.join(missing)} with --set NAME=VALUE")
-    path = image_path(out or Path(f"{fis.name}_{output}.png"))
+    path = check_target(image_path(out or Path(f"{fis.name}_{output}.png")), force=force)
     plots = _plots()
-    typer.echo(f"wrote {plots.save(plots.surface_figure(fis, x, y, output, fixed), path)}")
+    typer.echo(f"wrote {plots.save(plots.surface_figure(fis, x, y, output, fixed), path, force=force)}")
 
 
 def check_surface(fis: fuzzyspec.FuzzySystem, x: str, y: str, output: str) -> None:
@@ -240,11 +244,11 @@ def check_surface(fis: fuzzyspec.FuzzySystem, x: str, y: str, output: str) -> No
 def plot_surfaces(
     files: list[str] = typer.Argument(None, help="Rule files (default: every built-in one)."),
     out: Path = typer.Option(Path("surfaces"), "-o", "--out", help="Folder for the PNGs."),
+    force: bool = typer.Option(False, "--force", help="Replace PNGs that exist in the folder."),
 ) -> None:
     """Draw every surface a rule file lists under `surfaces:` (all built-ins by default)."""
     references = files or [f"{rulebases.BUILTIN_PREFIX}{n}" for n in rulebases.names()]
-    plots = _plots()
-    written = 0
+    planned = []  # every surface and its file name, checked before the first is drawn
     for reference in references:
         path = resolve_rule_file(reference)
         doc = fuzzyspec.read_document(path)
@@ -258,12 +262,18 @@ def plot_surfaces(
             missing = [n for n in fis.input_names + fis.signal_names if n not in s.fixed and n not in (s.x, s.y)]
             if missing:
                 raise BadInput(f"{fis.source}: surfaces[{k + 1}] needs a fixed value for {', '.join(missing)}")
-            target = out / f"{fis.name}_{k + 1}_{s.output}.png"  # short; the figure's title has the surface's name
-            plots.save(plots.surface_figure(fis, s.x, s.y, s.output, s.fixed, title=s.name), target)
-            typer.echo(f"wrote {target}")
-            written += 1
-    if not written:
+            planned.append((fis, s, f"{fis.name}_{k + 1}_{s.output}.png"))  # short; the title has the surface's name
+    if not planned:
         fail("no surfaces to draw")
+    folder = OutputFolder(out, force=force)
+    folder.check([name for _, _, name in planned])
+    plots = _plots()
+    for fis, s, name in planned:
+        fig = plots.surface_figure(fis, s.x, s.y, s.output, s.fixed, title=s.name)
+        try:
+            typer.echo(f"wrote {folder.save_figure(name, fig, dpi=120)}")
+        finally:
+            plots.plt.close(fig)
 
 
 # -- simulate --------------------------------------------------------------------------
@@ -347,6 +357,7 @@ def simulate(
     out: Optional[Path] = typer.Option(None, "--out", "-o", help="Output folder (default: a fresh runs/NAME)."),
     overrides: list[str] = typer.Option([], "--set", "-s", help="Change a value, PATH=VALUE (repeat): a field of the scenario (robot.start.x=0.5), of the hierarchy (hierarchy.switching.avoid_threshold=0.6) or of a rule file (rules.navigation.constants.L3=18); see docs/workflow.md."),
     gif: bool = typer.Option(False, "--gif", help="Also write an animation (run.gif)."),
+    force: bool = typer.Option(False, "--force", help="Replace files that exist in the output folder."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
 ) -> None:
     """Run a robot through a scenario under the hierarchical fuzzy controller."""
@@ -361,7 +372,8 @@ def simulate(
         raise BadInput(str(exc)) from None
     prepared = prepare.prepare(path, overrides)
     scene = prepared.world
-    folder = out or fresh_folder(Path("runs") / scene.name)
+    folder = OutputFolder(out or fresh_folder(Path("runs") / scene.name), force=force)
+    folder.check(runner.output_names(gif=gif))  # before the run, so that a refusal costs none
     if quiet:
         result = runner.run_scenario(scene, folder, gif=gif, hierarchy=prepared.hierarchy)
     else:
@@ -377,7 +389,7 @@ def simulate(
             result = runner.run_scenario(scene, folder, progress=progress, gif=gif, hierarchy=prepared.hierarchy)
     for line in summary_lines(result.metrics) + rule_file_lines(result.metrics["provenance"]):
         typer.echo(line)
-    typer.echo(f"wrote {folder}/ (metrics.json, trajectory.csv, PNG panels{', run.gif' if gif else ''})")
+    typer.echo(f"wrote {folder.root}/ (metrics.json, trajectory.csv, PNG panels{', run.gif' if gif else ''})")
 
 
 from fuzzy_diag.cli.interop import register as register_interop; register_interop(app)  # noqa: E402,E702 export / import

@@ -15,6 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from fuzzyspec import FuzzySystem  # noqa: E402
+from fuzzyspec.output_files import save_figure  # noqa: E402
 
 IMAGE_SUFFIXES = (".png", ".svg", ".pdf", ".jpg", ".jpeg")
 _SAMPLES = 721
@@ -131,8 +132,9 @@ def surface_figure(
     return fig
 
 
-def save(fig: plt.Figure, path: Path) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+def save(fig: plt.Figure, path: Path, *, force: bool = False) -> Path:
+    """Under the output-file rule (fuzzyspec/output_files.py); the folder must exist."""
+    try:
+        return save_figure(fig, path, force=force, dpi=120)
+    finally:
+        plt.close(fig)

@@ -13,8 +13,10 @@ from typing import Optional
 import typer
 
 from fuzzy_diag.cli.main import BadInput, fail, fresh_folder, friendly
+from fuzzyspec.output_files import OutputFolder
 
 DEFAULT_SWEEP_BASE = "nav-d"
+FORCE_HELP = "Replace files that exist in the output folder."
 
 
 def _progress(length: int, label: str, quiet: bool):
@@ -54,7 +56,7 @@ def cluster_errors():
 
 
 def run_boundary_sweep(base: Path, n: int, seed: int, walls: list[str] | None, jobs: int,
-                       overrides: tuple[str, ...], out: Path, quiet: bool, scheduler: str | None = None) -> dict:
+                       overrides: tuple[str, ...], out: OutputFolder, quiet: bool, scheduler: str | None = None) -> dict:
     from fuzzy_diag.scenarios import prepare, provenance, sweep
 
     scene = prepare.prepare(base, overrides).world  # --set errors are reported before any run
@@ -64,6 +66,7 @@ def run_boundary_sweep(base: Path, n: int, seed: int, walls: list[str] | None, j
     if unknown:
         raise BadInput(f"--walls {','.join(unknown)}: not equipment in {base} (equipment walls: {', '.join(equipment)})")
     points = sweep.sample_wall_points(scene.width, scene.height, chosen, n, seed)
+    out.check(sweep.OUTPUTS.values())  # before the runs, so that a refusal costs none
     with _progress(len(points), f"sweeping {scene.name}", quiet) as bar:
         with cluster_errors():
             results = sweep.run_sweep(base, points, jobs=jobs, overrides=overrides, on_progress=bar.update,
@@ -84,6 +87,7 @@ def reproduce(
     sweep_seed: int = typer.Option(0, "--sweep-seed", help="Seed of the boundary sweep's fault points."),
     sweep_base: str = typer.Option(DEFAULT_SWEEP_BASE, "--sweep-base", help="Paper scenario whose start the sweep uses."),
     markdown: bool = typer.Option(False, "--markdown", help="Print the side-by-side table as Markdown."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
 ) -> None:
@@ -100,16 +104,16 @@ def reproduce(
         raise BadInput(str(exc)) from None
     for path in paths:  # every --set checked against every scenario before the first run
         prepare.prepare(path, overrides)
-    folder = out or fresh_folder(Path("runs") / "reproduce")
-    folder.mkdir(parents=True, exist_ok=True)
+    folder = OutputFolder(out or fresh_folder(Path("runs") / "reproduce"), force=force)
+    folder.check(rep.output_names(paths) + ([f"sweep/{name}" for name in sweep.OUTPUTS.values()] if base else []))
     with _progress(len(paths), "reproducing Section 6", quiet) as bar:
         with cluster_errors():
             summaries = rep.run_all(paths, folder, jobs=jobs, overrides=tuple(overrides), on_done=lambda s: bar.update(1),
                                     scheduler=scheduler)
     extra, sweep_ok = "", True
     if base is not None:
-        summary = run_boundary_sweep(base, sweep_n, sweep_seed, None, jobs, tuple(overrides), folder / "sweep", quiet,
-                                     scheduler)
+        summary = run_boundary_sweep(base, sweep_n, sweep_seed, None, jobs, tuple(overrides), folder.sub("sweep"),
+                                     quiet, scheduler)
         sweep_ok = sweep.goal_met(summary)
         sweep_table = sweep.summary_markdown(summary, base.stem, sweep_seed, summary["paper_applies"])
         extra = "## Boundary sweep\n\n" + sweep_table + "\n\n![boundary sweep](sweep/sweep.png)"
@@ -141,6 +145,7 @@ def sweep_command(
     jobs: int = typer.Option(1, "--jobs", "-j", help="Worker processes."),
     overrides: list[str] = typer.Option([], "--set", "-s", help="Change a value, PATH=VALUE (repeat): a scenario field, hierarchy.PATH or rules.ROLE.PATH (docs/workflow.md)."),
     out: Optional[Path] = typer.Option(None, "--out", "-o", help="Output folder (default: a fresh runs/sweep-NAME)."),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
 ) -> None:
@@ -156,10 +161,10 @@ def sweep_command(
     except LookupError as exc:
         raise BadInput(str(exc)) from None
     chosen = [w.strip() for w in walls.split(",") if w.strip()] if walls else None
-    folder = out or fresh_folder(Path("runs") / f"sweep-{Path(base).stem}")
+    folder = OutputFolder(out or fresh_folder(Path("runs") / f"sweep-{Path(base).stem}"), force=force)
     summary = run_boundary_sweep(Path(base), n, seed, chosen, jobs, tuple(overrides), folder, quiet, scheduler)
     typer.echo(sweep.summary_markdown(summary, str(scenario), seed, summary["paper_applies"]))
-    typer.echo(f"wrote {folder}/ (sweep.md, sweep.csv, sweep.json, sweep.png)")
+    typer.echo(f"wrote {folder.root}/ (sweep.md, sweep.csv, sweep.json, sweep.png)")
     if not sweep.goal_met(summary):
         fail("goal missed: " + "; ".join(f"{k} {v['goal']}" for k, v in summary["goal"].items() if not v["met"]))
 

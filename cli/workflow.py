@@ -3,10 +3,11 @@
 ``init DIR`` copies a scenario, its hierarchy and the hierarchy's rule files into DIR and
 rewires the copies to each other (the scenario names the copied hierarchy, the hierarchy
 the copied rule files), so that editing DIR/navigation.yaml changes what
-``fuzzy-diag simulate DIR/SCENARIO.yaml`` runs. Nothing is overwritten: if any of the
-files exists, nothing is written (fuzzyspec/output_files.py). The copies are the shipped
-files byte for byte, except for the one value per reference that is rewritten in place,
-so every comment and every constant's note stays.
+``fuzzy-diag simulate DIR/SCENARIO.yaml`` runs. Nothing is overwritten without
+``--force``: if any of the files exists, nothing is written (fuzzyspec/output_files.py),
+and even with ``--force`` a copy never replaces the file it is copied from. The copies
+are the shipped files byte for byte, except for the one value per reference that is
+rewritten in place, so every comment and every constant's note stays.
 """
 
 from __future__ import annotations
@@ -159,6 +160,8 @@ def register(app: typer.Typer) -> None:
     def init_command(
         folder: Path = typer.Argument(..., help="Folder to write the copies into (created if missing)."),
         scenario: str = typer.Option(DEFAULT_SCENARIO, "--scenario", help="The scenario to copy (builtin:NAME or a file)."),
+        force: bool = typer.Option(False, "--force", help="Replace files of the same names in FOLDER (never the files "
+                                                          "being copied)."),
     ) -> None:
         """Copy a scenario, its hierarchy and its rule files into FOLDER, wired to each other, ready to edit."""
         from fuzzy_diag.scenarios import catalog
@@ -171,11 +174,11 @@ def register(app: typer.Typer) -> None:
 
         load_world(source)  # a broken scenario is refused before anything is written
         plan, scene = plan_copies(source)
-        out = OutputFolder(folder)
+        out = OutputFolder(folder, force=force, inputs=tuple(c.source for c in plan.copies))
         there = [c.name for c in plan.copies if (folder / c.name).exists() or (folder / c.name).is_symlink()]
-        if there:
-            raise BadInput(f"{folder}/ already holds {', '.join(there)}; init never overwrites a file: "
-                           "choose another folder, or move those files away")
+        if there and not force:
+            raise BadInput(f"{folder}/ already holds {', '.join(there)}; init never overwrites a file without "
+                           "--force: choose another folder, or move those files away")
         out.check([c.name for c in plan.copies])
         for c in plan.copies:
             out.write_text(c.name, c.text)

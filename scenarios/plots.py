@@ -21,6 +21,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 
+from fuzzyspec.output_files import OutputFolder  # noqa: E402
+
 from .controller import AVOID_DYNAMIC, AVOID_STATIC, NAVIGATION  # noqa: E402
 from .geometry import rectangle_circle_clearance  # noqa: E402
 from .robot import footprint_of, RobotState  # noqa: E402
@@ -222,21 +224,23 @@ def summary_figure(result) -> plt.Figure:
     return fig
 
 
-def write_panels(result, out: Path) -> dict[str, Path]:
+def write_panels(result, folder: OutputFolder) -> dict[str, Path]:
+    """NAME.png for every panel and summary.png, into ``folder`` (fuzzyspec/output_files.py)."""
     files = {}
     for name in PANELS:
-        fig = panel_figure(name, result)
-        files[name + "_png"] = out / f"{name}.png"
-        fig.savefig(files[name + "_png"], dpi=130)
-        plt.close(fig)
-    fig = summary_figure(result)
-    files["summary_png"] = out / "summary.png"
-    fig.savefig(files["summary_png"], dpi=110)
-    plt.close(fig)
+        files[name + "_png"] = _save(folder, f"{name}.png", panel_figure(name, result), dpi=130)
+    files["summary_png"] = _save(folder, "summary.png", summary_figure(result), dpi=110)
     return files
 
 
-def write_animation(result, path: Path, *, frames: int = 120, fps: int = 15) -> Path:
+def _save(folder: OutputFolder, name: str, fig: plt.Figure, **savefig) -> Path:
+    try:
+        return folder.save_figure(name, fig, **savefig)
+    finally:
+        plt.close(fig)
+
+
+def write_animation(result, folder: OutputFolder, name: str, *, frames: int = 120, fps: int = 15) -> Path:
     from matplotlib.animation import FuncAnimation, PillowWriter
 
     fig, ax = plt.subplots(figsize=(5.5, 5.5), layout="constrained")
@@ -264,6 +268,7 @@ def write_animation(result, path: Path, *, frames: int = 120, fps: int = 15) -> 
         return [trail, body, label] + [d for _, d in discs]
 
     anim = FuncAnimation(fig, update, frames=len(picks), blit=False)
-    anim.save(path, writer=PillowWriter(fps=fps))
-    plt.close(fig)
-    return path
+    try:
+        return folder.write_with(name, lambda temporary: anim.save(temporary, writer=PillowWriter(fps=fps)))
+    finally:
+        plt.close(fig)

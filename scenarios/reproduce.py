@@ -19,7 +19,6 @@ Each scenario runs in its own folder (metrics.json, trajectory.csv, the PNG pane
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 import json
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -27,12 +26,15 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Callable, Iterable
 
+from fuzzyspec.output_files import OutputFolder, csv_text
+
 from . import catalog
 from .batch import run_batch, run_worlds
 from .controller import NAVIGATION
 from .prepare import prepare
 from .provenance import changes_world, paper_applies
 from .runner import RunResult, write_outputs
+from .runner import output_names as run_output_names
 from .world import CLEAN_CLEARANCE_M
 
 GOAL_FAULT_DISTANCE_M = 0.30
@@ -40,6 +42,8 @@ GOAL_CLEARANCE_M = CLEAN_CLEARANCE_M
 GROUP_ORDER = ("nav", "static", "moving", "multi")
 NOT_THE_PAPERS = "n/a"  # the paper column when --set changed the world: its figures are for another one
 PANELS = ("trajectory", "speed", "steering")
+GOALS = "goals.json"   # one scenario's checks, beside its run files
+REPORT = {"markdown": "report.md", "csv": "report.csv"}
 
 
 # -- which scenarios ----------------------------------------------------------------
@@ -196,30 +200,36 @@ def behaviour_checks(name: str, expect: dict | None, log: list[Step]) -> list[Ch
 
 
 # -- running ------------------------------------------------------------------------------
-def summary_of(result: RunResult, out_dir: str | Path) -> dict:
-    """Write one scenario's outputs into ``out_dir``; return its metrics and checks."""
+def summary_of(result: RunResult, folder: OutputFolder) -> dict:
+    """Write one scenario's outputs into ``folder``; return its metrics and checks."""
     world = result.world
-    write_outputs(result, out_dir)
+    write_outputs(result, folder)
     metrics = result.metrics
     expect = (metrics.get("reference") or {}).get("expect")
     behaviour = behaviour_checks(world.name, expect, behaviour_log(result))
     if not paper_applies(metrics):
         behaviour = [dataclasses.replace(c, paper=NOT_THE_PAPERS) for c in behaviour]
     checks = metric_checks(world.name, metrics) + behaviour
-    summary = {"scenario": world.name, "description": world.description, "folder": str(out_dir),
+    summary = {"scenario": world.name, "description": world.description, "folder": str(folder.root),
                "metrics": metrics, "checks": [asdict(c) for c in checks],
                "met": all(c.met for c in checks)}
-    (Path(out_dir) / "goals.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    folder.write_text(GOALS, json.dumps(summary, indent=2) + "\n")
     return summary
 
 
-def run_one(path: str | Path, out_dir: str | Path, overrides: tuple[str, ...] = ()) -> dict:
-    """Run one scenario into ``out_dir``; return its metrics and checks."""
+def output_names(paths: list[Path]) -> list[str]:
+    """Every file :func:`run_all` and :func:`write_report` write below the output folder."""
+    runs = [f"{p.stem}/{name}" for p in paths for name in [*run_output_names(), GOALS]]
+    return runs + list(REPORT.values())
+
+
+def run_one(path: str | Path, folder: OutputFolder, overrides: tuple[str, ...] = ()) -> dict:
+    """Run one scenario into ``folder``; return its metrics and checks."""
     prepared = prepare(path, overrides)
-    return summary_of(run_batch([prepared.world], prepared.hierarchy)[0], out_dir)
+    return summary_of(run_batch([prepared.world], prepared.hierarchy)[0], folder)
 
 
-def run_all(paths: list[Path], out: Path, *, jobs: int = 1, overrides: tuple[str, ...] = (),
+def run_all(paths: list[Path], out: OutputFolder, *, jobs: int = 1, overrides: tuple[str, ...] = (),
             on_done: Callable[[dict], None] | None = None, scheduler: str | None = None) -> list[dict]:
     """Every scenario into ``out/NAME/``, in table order: simulated together (lockstep, on
     the cluster at ``scheduler`` if given), then each one's outputs written, in ``jobs``
@@ -227,7 +237,7 @@ def run_all(paths: list[Path], out: Path, *, jobs: int = 1, overrides: tuple[str
     prepared = [prepare(p, overrides) for p in paths]
     results = run_worlds([p.world for p in prepared], controllers=[p.hierarchy for p in prepared], jobs=jobs,
                          scheduler=scheduler, keep_samples=True)
-    tasks = [(p, r, out / p.stem) for p, r in zip(paths, results)]
+    tasks = [(p, r, out.sub(p.stem)) for p, r in zip(paths, results)]
     summaries: dict[str, dict] = {}
     if jobs <= 1:
         for path, result, folder in tasks:
@@ -264,12 +274,9 @@ def markdown_table(checks: list[Check]) -> str:
     return "\n".join(lines)
 
 
-def write_csv(checks: list[Check], path: Path) -> None:
-    with path.open("w", newline="", encoding="utf-8") as f:
-        writer = csv.writer(f)
-        writer.writerow(["scenario", "metric", "paper", "ours", "goal", "met"])
-        for c in checks:
-            writer.writerow([c.scenario, c.metric, c.paper, c.ours, c.goal, "yes" if c.met else "no"])
+def checks_csv(checks: list[Check]) -> str:
+    return csv_text([["scenario", "metric", "paper", "ours", "goal", "met"]] +
+                    [[c.scenario, c.metric, c.paper, c.ours, c.goal, "yes" if c.met else "no"] for c in checks])
 
 
 def scenario_section(summary: dict, out: Path) -> str:
@@ -318,8 +325,7 @@ def report_markdown(summaries: list[dict], out: Path, extra: str = "", overrides
     return "\n".join(head + body)
 
 
-def write_report(summaries: list[dict], out: Path, extra: str = "", overrides: tuple[str, ...] = ()) -> dict[str, Path]:
-    files = {"markdown": out / "report.md", "csv": out / "report.csv"}
-    files["markdown"].write_text(report_markdown(summaries, out, extra, overrides) + "\n", encoding="utf-8")
-    write_csv(all_checks(summaries), files["csv"])
-    return files
+def write_report(summaries: list[dict], out: OutputFolder, extra: str = "",
+                 overrides: tuple[str, ...] = ()) -> dict[str, Path]:
+    return {"markdown": out.write_text(REPORT["markdown"], report_markdown(summaries, out.root, extra, overrides) + "\n"),
+            "csv": out.write_text(REPORT["csv"], checks_csv(all_checks(summaries)))}

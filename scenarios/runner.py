@@ -28,7 +28,6 @@ run.
 
 from __future__ import annotations
 
-import csv
 import json
 import math
 from dataclasses import dataclass, field
@@ -38,6 +37,7 @@ from typing import Callable
 import numpy as np
 
 from fuzzyspec.errors import Location, SpecError
+from fuzzyspec.output_files import OutputFolder, csv_text, write_text
 
 from . import geometry, sensing
 from .contact import between_samples, fastest_leg_mps
@@ -358,40 +358,62 @@ TRAJECTORY_COLUMNS = (
 )
 
 
-def write_trajectory(result: RunResult, path: Path) -> None:
+def trajectory_csv(result: RunResult) -> str:
+    """trajectory.csv: one row per step."""
     names = [o.name for o in result.world.obstacles]
-    with path.open("w", newline="", encoding="utf-8") as f:
-        writer = csv.writer(f)
-        writer.writerow(list(TRAJECTORY_COLUMNS) + [f"urgency_{n}" for n in names])
-        for s in result.samples:
-            d = s.decision
-            urgencies = d.urgencies
-            writer.writerow([
-                f"{s.t:.4f}", f"{s.x:.5f}", f"{s.y:.5f}", f"{math.degrees(s.heading):.3f}", f"{s.speed:.5f}",
-                f"{math.degrees(s.steering):.3f}", f"{s.acceleration_cmd:.5f}", f"{math.degrees(s.steering_cmd):.3f}",
-                f"{math.degrees(s.yaw_rate):.3f}", d.mode, d.priority or "", f"{d.necessity:.4f}",
-                f"{d.theta_fault:.3f}", f"{d.d_boundary:.4f}",
-            ] + [f"{urgencies[n]:.4f}" for n in names])
+    return csv_text([list(TRAJECTORY_COLUMNS) + [f"urgency_{n}" for n in names]] + [_trajectory_row(s, names)
+                                                                                     for s in result.samples])
 
 
-def write_outputs(result: RunResult, out_dir: str | Path, *, gif: bool = False) -> dict[str, Path]:
-    """metrics.json, trajectory.csv, the PNG panels and optionally an animation."""
+def _trajectory_row(s: Sample, names: list[str]) -> list[str]:
+    d = s.decision
+    urgencies = d.urgencies
+    return [
+        f"{s.t:.4f}", f"{s.x:.5f}", f"{s.y:.5f}", f"{math.degrees(s.heading):.3f}", f"{s.speed:.5f}",
+        f"{math.degrees(s.steering):.3f}", f"{s.acceleration_cmd:.5f}", f"{math.degrees(s.steering_cmd):.3f}",
+        f"{math.degrees(s.yaw_rate):.3f}", d.mode, d.priority or "", f"{d.necessity:.4f}",
+        f"{d.theta_fault:.3f}", f"{d.d_boundary:.4f}",
+    ] + [f"{urgencies[n]:.4f}" for n in names]
+
+
+def write_trajectory(result: RunResult, path: Path, *, force: bool = False) -> Path:
+    return write_text(path, trajectory_csv(result), force=force)
+
+
+def output_names(*, gif: bool = False) -> list[str]:
+    """The files :func:`write_outputs` writes into a run's folder."""
+    from .plots import PANELS  # matplotlib only when outputs are written
+
+    return ["metrics.json", "trajectory.csv", *(f"{name}.png" for name in PANELS), "summary.png"] + \
+        (["run.gif"] if gif else [])
+
+
+def output_folder(out: str | Path | OutputFolder, *, force: bool = False) -> OutputFolder:
+    return out if isinstance(out, OutputFolder) else OutputFolder(Path(out), force=force)
+
+
+def write_outputs(result: RunResult, out: str | Path | OutputFolder, *, gif: bool = False,
+                  force: bool = False) -> dict[str, Path]:
+    """metrics.json, trajectory.csv, the PNG panels and optionally an animation, under the
+    output-file rule (fuzzyspec/output_files.py): every name is checked before the first is written."""
     from . import plots  # matplotlib only when outputs are written
 
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    files = {"metrics": out / "metrics.json", "trajectory": out / "trajectory.csv"}
-    files["metrics"].write_text(json.dumps(result.metrics, indent=2) + "\n", encoding="utf-8")
-    write_trajectory(result, files["trajectory"])
-    files.update(plots.write_panels(result, out))
+    folder = output_folder(out, force=force)
+    folder.check(output_names(gif=gif))
+    files = {"metrics": folder.write_text("metrics.json", json.dumps(result.metrics, indent=2) + "\n"),
+             "trajectory": folder.write_text("trajectory.csv", trajectory_csv(result))}
+    files.update(plots.write_panels(result, folder))
     if gif:
-        files["animation"] = plots.write_animation(result, out / "run.gif")
+        files["animation"] = plots.write_animation(result, folder, "run.gif")
     return files
 
 
-def run_scenario(world: World, out_dir: str | Path, *, progress: ProgressCallback | None = None,
-                 gif: bool = False, hierarchy: Hierarchy | None = None) -> RunResult:
-    """Run and write everything into ``out_dir``: what the CLI's ``run`` command needs."""
+def run_scenario(world: World, out: str | Path | OutputFolder, *, progress: ProgressCallback | None = None,
+                 gif: bool = False, hierarchy: Hierarchy | None = None, force: bool = False) -> RunResult:
+    """Run and write everything into ``out``: what the CLI's ``simulate`` command needs.
+    The outputs are checked before the run, so that a refusal costs no simulation."""
+    folder = output_folder(out, force=force)
+    folder.check(output_names(gif=gif))
     result = run(world, hierarchy=hierarchy, progress=progress)
-    write_outputs(result, out_dir, gif=gif)
+    write_outputs(result, folder, gif=gif)
     return result

@@ -14,13 +14,14 @@ Goal (issue 5): at least 95 % reached, mean final distance of the reached points
 
 from __future__ import annotations
 
-import csv
 import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
+
+from fuzzyspec.output_files import OutputFolder, csv_text
 
 from .batch import run_worlds
 from .prepare import prepare
@@ -215,16 +216,13 @@ def summary_markdown(summary: dict, base: str, seed: int, paper_applies: bool = 
 
 
 # -- output ---------------------------------------------------------------------------------
-def write_csv(results: list[PointResult], path: Path) -> None:
-    with path.open("w", newline="", encoding="utf-8") as f:
-        writer = csv.writer(f)
-        writer.writerow(["wall", "along_m", "x_m", "y_m", "arc_m", "outcome", "final_fault_distance_m",
-                         "min_equipment_clearance_m", "final_front_x_m", "final_front_y_m", "reached"])
-        for r in results:
-            p = r.point
-            writer.writerow([p.wall, f"{p.along:.4f}", f"{p.x:.4f}", f"{p.y:.4f}", f"{p.arc:.4f}", r.outcome,
-                             f"{r.final_fault_distance_m:.4f}", f"{r.min_equipment_clearance_m:.4f}",
-                             f"{r.final_front[0]:.4f}", f"{r.final_front[1]:.4f}", "yes" if r.reached else "no"])
+def results_csv(results: list[PointResult]) -> str:
+    head = ["wall", "along_m", "x_m", "y_m", "arc_m", "outcome", "final_fault_distance_m",
+            "min_equipment_clearance_m", "final_front_x_m", "final_front_y_m", "reached"]
+    return csv_text([head] + [[r.point.wall, f"{r.point.along:.4f}", f"{r.point.x:.4f}", f"{r.point.y:.4f}",
+                               f"{r.point.arc:.4f}", r.outcome, f"{r.final_fault_distance_m:.4f}",
+                               f"{r.min_equipment_clearance_m:.4f}", f"{r.final_front[0]:.4f}",
+                               f"{r.final_front[1]:.4f}", "yes" if r.reached else "no"] for r in results])
 
 
 def outcome_class(r: PointResult) -> str:
@@ -246,7 +244,7 @@ CLASS_STYLE = {
 }
 
 
-def draw_sweep(world: World, results: list[PointResult], summary: dict, path: Path) -> Path:
+def draw_sweep(world: World, results: list[PointResult], summary: dict, folder: OutputFolder, name: str) -> Path:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -283,23 +281,24 @@ def draw_sweep(world: World, results: list[PointResult], summary: dict, path: Pa
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.legend(loc="lower left", bbox_to_anchor=(1.01, 0.0), fontsize=8, frameon=False)
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    try:
+        return folder.save_figure(name, fig, dpi=100)
+    finally:
+        plt.close(fig)
+
+
+OUTPUTS = {"csv": "sweep.csv", "json": "sweep.json", "markdown": "sweep.md", "png": "sweep.png"}
 
 
 def write_outputs(base: str, world: World, results: list[PointResult], summary: dict, seed: int,
-                  out: Path, paper_applies: bool = True) -> dict[str, Path]:
-    out.mkdir(parents=True, exist_ok=True)
-    files = {"csv": out / "sweep.csv", "json": out / "sweep.json", "markdown": out / "sweep.md",
-             "png": out / "sweep.png"}
-    write_csv(results, files["csv"])
-    files["json"].write_text(json.dumps({"base": base, "seed": seed, **summary,
-                                         "runs": [dict(asdict(r.point), outcome=r.outcome, reached=r.reached,
-                                                         final_fault_distance_m=r.final_fault_distance_m,
-                                                         min_equipment_clearance_m=r.min_equipment_clearance_m)
-                                                    for r in results]}, indent=2) + "\n", encoding="utf-8")
-    files["markdown"].write_text(summary_markdown(summary, base, seed, paper_applies) + "\n", encoding="utf-8")
-    draw_sweep(world, results, summary, files["png"])
-    return files
+                  out: OutputFolder, paper_applies: bool = True) -> dict[str, Path]:
+    """sweep.csv, sweep.json, sweep.md and sweep.png, under the output-file rule."""
+    out.check(OUTPUTS.values())
+    runs = [dict(asdict(r.point), outcome=r.outcome, reached=r.reached, final_fault_distance_m=r.final_fault_distance_m,
+                 min_equipment_clearance_m=r.min_equipment_clearance_m) for r in results]
+    return {"csv": out.write_text(OUTPUTS["csv"], results_csv(results)),
+            "json": out.write_text(OUTPUTS["json"], json.dumps({"base": base, "seed": seed, **summary, "runs": runs},
+                                                               indent=2) + "\n"),
+            "markdown": out.write_text(OUTPUTS["markdown"], summary_markdown(summary, base, seed, paper_applies) + "\n"),
+            "png": draw_sweep(world, results, summary, out, OUTPUTS["png"])}
 

@@ -45,8 +45,8 @@ def test_lockstep_samples_and_trajectory_files_are_the_one_robot_runners(paper_r
     for one, many in list(zip(*paper_runs))[8:12]:  # static-3 … moving-3: every mode is visited
         assert list(many.samples) == one.samples
         assert many.obstacle_paths == one.obstacle_paths
-        runner.write_trajectory(one, tmp_path / "one.csv")
-        runner.write_trajectory(many, tmp_path / "many.csv")
+        runner.write_trajectory(one, tmp_path / "one.csv", force=True)
+        runner.write_trajectory(many, tmp_path / "many.csv", force=True)
         assert filecmp.cmp(tmp_path / "one.csv", tmp_path / "many.csv", shallow=False)
     modes = {s.decision.mode for one, _ in zip(*paper_runs) for s in one.samples}
     assert modes == {"navigation", "avoid_static", "avoid_dynamic"}
