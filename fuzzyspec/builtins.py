@@ -13,7 +13,9 @@ application's package is imported would make ``builtin:`` depend on import order
 A program can add a folder of its own with :func:`register_folder`.
 
 A name is a file stem, optionally below sub-folders (``paper/static-1``); it never
-leaves its folder: no ``..``, no absolute paths, no leading dot.
+leaves its folder: no ``..``, no absolute paths, no leading dot, no control characters
+(NUL, newline), and a file or sub-folder that is a symbolic link pointing out of the
+folder is not a built-in (:func:`inside`).
 """
 
 from __future__ import annotations
@@ -76,10 +78,32 @@ def folders() -> list[Path]:
 def check_name(name: str) -> str:
     """``name`` without ``.yaml`` if it is a safe built-in name, else BuiltinNotFound."""
     name = name.removesuffix(".yaml")
-    if not _NAME.match(name):
-        raise BuiltinNotFound(PREFIX + name, "not a built-in name (letters, digits, _ . - and / between "
+    if not _NAME.fullmatch(name):
+        raise BuiltinNotFound(PREFIX + shown(name), "not a built-in name (letters, digits, _ . - and / between "
                               "folder names; a built-in cannot name a file outside its package)")
     return name
+
+
+def shown(text: str) -> str:
+    """``text`` with control characters escaped, so that a message stays one readable line."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
+
+def inside(folder: Path, path: Path) -> bool:
+    """Whether ``path``, symbolic links followed, lies inside ``folder`` (links followed too)."""
+    try:
+        path.resolve().relative_to(folder.resolve())
+    except (ValueError, OSError, RuntimeError):  # outside, unreadable, or a symlink loop
+        return False
+    return True
+
+
+def check_inside(folder: Path, path: Path, reference: str) -> Path:
+    """``path`` if it lies inside ``folder``; a link out of it is refused by name."""
+    if not inside(folder, path):
+        raise BuiltinNotFound(reference, f"{path} is a symbolic link leading out of {folder}; a built-in "
+                              f"never names a file outside its package")
+    return path
 
 
 def files(pattern: str = "*.yaml") -> dict[str, Path]:
@@ -87,7 +111,8 @@ def files(pattern: str = "*.yaml") -> dict[str, Path]:
     found: dict[str, Path] = {}
     for folder in folders():
         for path in sorted(folder.glob(pattern)):
-            found.setdefault(path.stem, path)
+            if inside(folder, path):
+                found.setdefault(path.stem, path)
     return found
 
 
@@ -98,7 +123,8 @@ def names() -> list[str]:
 def resolve(reference: str) -> Path:
     """The file ``builtin:NAME`` stands for; BuiltinNotFound if no folder ships it."""
     name = check_name(reference.removeprefix(PREFIX))
-    hits = [folder / f"{name}.yaml" for folder in folders() if (folder / f"{name}.yaml").is_file()]
+    hits = [check_inside(folder, folder / f"{name}.yaml", PREFIX + name)
+            for folder in folders() if (folder / f"{name}.yaml").is_file()]
     if len(hits) > 1:
         raise BuiltinNotFound(PREFIX + name, f"shipped twice: {', '.join(map(str, hits))}")
     if not hits:

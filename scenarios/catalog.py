@@ -21,7 +21,8 @@ def directory() -> Path:
 def scenario_files() -> list[Path]:
     """Every built-in scenario, sorted by its path below the scenarios folder."""
     root = directory()
-    return sorted((p for p in root.rglob("*.yaml")), key=lambda p: p.relative_to(root).as_posix())
+    return sorted((p for p in root.rglob("*.yaml") if builtins.inside(root, p)),
+                  key=lambda p: p.relative_to(root).as_posix())
 
 
 def names() -> list[str]:
@@ -44,7 +45,10 @@ def resolve(reference: str | Path) -> Path:
     root = directory()
     exact = root / f"{name}.yaml"
     if exact.is_file():
-        return exact
+        try:
+            return builtins.check_inside(root, exact, BUILTIN_PREFIX + name)
+        except builtins.BuiltinNotFound as exc:
+            raise LookupError(str(exc)) from None
     matches = [p for p in scenario_files() if p.stem == name]
     if len(matches) == 1:
         return matches[0]

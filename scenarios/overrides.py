@@ -13,6 +13,7 @@ of the user's item already consumed, so that every message quotes the item as ty
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Sequence
@@ -28,20 +29,54 @@ Redirect = Callable[[list[Any], Any], list[Any]]
 
 def parse_override(text: str, shown: str | None = None) -> tuple[list[str], Any]:
     """``"a.b.c=1.5"`` → (["a", "b", "c"], 1.5); SpecError (naming ``shown``) on a malformed item."""
-    where = Location(f"--set {shown or text}")
+    where = Location(f"--set {_one_line(shown or text)}")
+    if len(text) > MAX_ITEM_CHARS:
+        raise SpecError.at(where, f"{len(text):,} characters; a --set item has at most {MAX_ITEM_CHARS:,}")
     if "=" not in text:
         raise SpecError.at(where, "expected path=value, e.g. robot.start.x=0.5")
     path_text, value_text = text.split("=", 1)
     parts = path_text.strip().split(".")
     if not path_text.strip() or any(not p for p in parts):
         raise SpecError.at(where, f"'{path_text}' is not a dotted path such as robot.start.x")
-    try:
-        value = yaml.safe_load(value_text) if value_text.strip() else None
-    except yaml.YAMLError:
-        raise SpecError.at(where, f"cannot read the value '{value_text}' as YAML") from None
+    value = _read_value(value_text, where) if value_text.strip() else None
     if value is None:
         raise SpecError.at(where, "the value is empty")
     return parts, value
+
+
+# A --set value is one small YAML value: bounded before it is read, so that neither deep
+# nesting (the composer recurses) nor aliases (a "billion laughs") can cost more than its text.
+MAX_ITEM_CHARS = 10_000
+MAX_VALUE_DEPTH = 32
+# YAML 1.1 (PyYAML) reads 1e9 as a string; on a command line it can only mean the number.
+_FLOAT_1_2 = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")
+
+
+def _read_value(value_text: str, where: Location) -> Any:
+    depth = 0
+    try:
+        for event in yaml.parse(value_text, Loader=yaml.SafeLoader):  # events: no recursion
+            if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
+                raise SpecError.at(where, "anchors and aliases (&, *) are not allowed in a --set value")
+            if isinstance(event, yaml.CollectionStartEvent):
+                depth += 1
+                if depth > MAX_VALUE_DEPTH:
+                    raise SpecError.at(where, f"the value nests deeper than {MAX_VALUE_DEPTH} lists or mappings")
+            elif isinstance(event, yaml.CollectionEndEvent):
+                depth -= 1
+        value = yaml.safe_load(value_text)
+    except yaml.YAMLError as exc:
+        problem = getattr(exc, "problem", None) or "not valid YAML"
+        raise SpecError.at(where, f"cannot read the value '{_one_line(value_text)}' as YAML ({problem})") from None
+    if isinstance(value, str) and _FLOAT_1_2.fullmatch(value_text.strip()):
+        return float(value)
+    return value
+
+
+def _one_line(text: str) -> str:
+    """A --set item as it may be quoted in a one-line message (control characters escaped, cut short)."""
+    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+    return text if len(text) <= 200 else text[:200] + f"... ({len(text):,} characters)"
 
 
 def apply_overrides(data: dict[str, Any], items: list[str], *, prefix: str = "",
@@ -57,7 +92,7 @@ def apply_overrides(data: dict[str, Any], items: list[str], *, prefix: str = "",
     for text in items:
         shown = prefix + text
         parts, value = parse_override(text, shown)
-        where = Location(f"--set {shown}")
+        where = Location(f"--set {_one_line(shown)}")
         if redirect is not None:
             parts = redirect(list(parts), _existing(data, parts))
         node: Any = data

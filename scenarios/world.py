@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from fuzzyspec.errors import Location, Problem, SpecError, did_you_mean
 from fuzzyspec.source import Document, parse_document, read_document
@@ -41,6 +41,12 @@ ON_WALL_TOLERANCE_M = 1e-3
 # A clean success keeps the footprint this far from the equipment and every obstacle all
 # the way (issue 5's goal, footprint to surface); the runner and the generator share it.
 CLEAN_CLEARANCE_M = 0.05
+# The limits of one run, part of the world file's language (docs/workflow.md). Memory
+# grows with the steps (~1.6 KB of samples each) and time with the sub-steps, so a file
+# (or a --set) cannot ask for a run that never ends or fills the machine:
+MAX_TIME_LIMIT_S = 3600.0   # one simulated hour; the shipped worlds need 120-150 s
+MAX_STEP_S = 1.0            # a control step; ≤ 100 integration sub-steps of 10 ms each
+MAX_STEPS = 100_000         # control steps per run, time_limit_s / step_s (~160 MB of samples)
 
 
 class _Strict(BaseModel):
@@ -162,14 +168,37 @@ class EndSpec(_Strict):
 
 
 class SimSpec(_Strict):
-    step_s: float = Field(gt=0, allow_inf_nan=False)
-    time_limit_s: float = Field(gt=0, allow_inf_nan=False)
+    step_s: float = Field(gt=0, allow_inf_nan=False, description=(
+        f"control step, s: 0 < step_s ≤ {MAX_STEP_S:g} (integrated in sub-steps of at most 10 ms), and at most "
+        f"{MAX_STEPS:,} steps per run (time_limit_s / step_s)"))
+    time_limit_s: float = Field(gt=0, allow_inf_nan=False, description=(
+        f"simulated time before the run ends as timeout or waiting, s: at most {MAX_TIME_LIMIT_S:g} "
+        f"(and {MAX_STEPS:,} steps of step_s)"))
     end: EndSpec
+
+    @field_validator("step_s")
+    @classmethod
+    def _step_within_limit(cls, value: float) -> float:
+        if value > MAX_STEP_S:
+            raise ValueError(f"step_s {value:g} s is beyond the limit of {MAX_STEP_S:g} s per control step "
+                             f"(docs/workflow.md, 'Limits of a run')")
+        return value
+
+    @field_validator("time_limit_s")
+    @classmethod
+    def _time_within_limit(cls, value: float) -> float:
+        if value > MAX_TIME_LIMIT_S:
+            raise ValueError(f"time_limit_s {value:g} s is beyond the limit of {MAX_TIME_LIMIT_S:g} s of simulated "
+                             f"time (docs/workflow.md, 'Limits of a run')")
+        return value
 
     @model_validator(mode="after")
     def _limit_after_step(self) -> "SimSpec":
         if self.time_limit_s < self.step_s:
             raise ValueError(f"time_limit_s ({self.time_limit_s}) is shorter than one step ({self.step_s})")
+        if self.time_limit_s / self.step_s > MAX_STEPS:
+            raise ValueError(f"time_limit_s / step_s = {self.time_limit_s / self.step_s:,.0f} steps is beyond the "
+                             f"limit of {MAX_STEPS:,} steps per run (docs/workflow.md, 'Limits of a run')")
         return self
 
 
