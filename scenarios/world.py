@@ -196,7 +196,7 @@ class SimSpec(_Strict):
     def _limit_after_step(self) -> "SimSpec":
         if self.time_limit_s < self.step_s:
             raise ValueError(f"time_limit_s ({self.time_limit_s}) is shorter than one step ({self.step_s})")
-        if self.time_limit_s / self.step_s > MAX_STEPS:
+        if round(self.time_limit_s / self.step_s) > MAX_STEPS:  # the runner's count of steps
             raise ValueError(f"time_limit_s / step_s = {self.time_limit_s / self.step_s:,.0f} steps is beyond the "
                              f"limit of {MAX_STEPS:,} steps per run (docs/workflow.md, 'Limits of a run')")
         return self

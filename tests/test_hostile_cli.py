@@ -126,3 +126,73 @@ def test_hostile_command_line(case, tmp_path):
         target = work / allowed
         assert not target.is_dir() or not any(p.name.endswith(".part") or ".part." in p.name
                                               for p in target.rglob("*")), sorted(target.rglob("*"))
+
+
+# -- the same classes, in process, where a subprocess cannot reach ------------------------
+def test_builtin_never_resolves_through_a_symlink_out_of_its_folder(tmp_path, monkeypatch):
+    from fuzzyspec import builtins
+
+    shipped, secret = tmp_path / "shipped", tmp_path / "secret.yaml"
+    shipped.mkdir()
+    secret.write_text("schema_version: 1\n")
+    (shipped / "leak.yaml").symlink_to(secret)
+    monkeypatch.setattr(builtins, "_registered", [shipped])
+    monkeypatch.setattr(builtins, "_entry_point_folders", lambda: ())
+    assert "leak" not in builtins.names()
+    with pytest.raises(builtins.BuiltinNotFound, match="symbolic link leading out of"):
+        builtins.resolve("builtin:leak")
+
+
+def test_builtin_name_with_a_newline_or_nul_is_not_a_name():
+    from fuzzyspec import builtins
+
+    for name in ("navigation\n", "nav\x00igation"):
+        with pytest.raises(builtins.BuiltinNotFound, match="not a built-in name") as info:
+            builtins.check_name(name)
+        assert "\n" not in str(info.value) and "\x00" not in str(info.value)
+
+
+def test_a_set_value_nested_100000_deep_is_refused_without_recursing():
+    from fuzzyspec.errors import SpecError
+    from fuzzy_diag.scenarios.overrides import MAX_VALUE_DEPTH, parse_override
+
+    with pytest.raises(SpecError, match="at most 10,000"):
+        parse_override("robot.start.x=" + "[" * 100_000 + "]" * 100_000)
+    with pytest.raises(SpecError, match=f"deeper than {MAX_VALUE_DEPTH}"):
+        parse_override("robot.start.x=" + "[" * (MAX_VALUE_DEPTH + 1) + "]" * (MAX_VALUE_DEPTH + 1))
+    assert parse_override("a.b=" + "[" * MAX_VALUE_DEPTH + "]" * MAX_VALUE_DEPTH)[1] is not None
+    assert parse_override("sim.time_limit_s=1e2") == (["sim", "time_limit_s"], 100.0)
+
+
+@pytest.mark.parametrize("items, fragment", [
+    (["sim.time_limit_s=3600.5"], "3600 s"),
+    (["sim.step_s=1.5", "sim.time_limit_s=100.0"], "1 s per control step"),
+    (["sim.step_s=0.0359", "sim.time_limit_s=3600.0"], "100,000 steps"),
+])
+def test_run_limits_refuse_past_the_documented_bound(items, fragment):
+    from fuzzyspec.errors import SpecError
+    from fuzzy_diag.scenarios.world import load_world
+
+    with pytest.raises(SpecError, match=fragment) as info:
+        load_world(REPO / "scenarios" / "examples" / "static_obstacle.yaml", items)
+    assert "--set sim." in str(info.value) or "static_obstacle.yaml:" in str(info.value)
+
+
+def test_run_limits_accept_the_bound_itself():
+    from fuzzy_diag.scenarios.world import MAX_STEPS, MAX_TIME_LIMIT_S, load_world
+
+    world = load_world(REPO / "scenarios" / "examples" / "static_obstacle.yaml",
+                       [f"sim.time_limit_s={MAX_TIME_LIMIT_S}", f"sim.step_s={MAX_TIME_LIMIT_S / MAX_STEPS}"])
+    assert round(world.time_limit / world.step) == MAX_STEPS
+
+
+def test_simulate_refuses_its_outputs_before_it_runs(tmp_path, monkeypatch):
+    from fuzzyspec.output_files import OutputError
+    from fuzzy_diag.scenarios import runner
+    from fuzzy_diag.scenarios.world import load_world
+
+    (tmp_path / "speed.png").write_text("mine")
+    monkeypatch.setattr(runner, "run", lambda *a, **k: pytest.fail("ran before refusing"))
+    with pytest.raises(OutputError, match="speed.png: exists"):
+        runner.run_scenario(load_world(REPO / "scenarios" / "examples" / "static_obstacle.yaml"), tmp_path)
+    assert (tmp_path / "speed.png").read_text() == "mine"

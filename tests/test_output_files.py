@@ -117,3 +117,74 @@ def test_folder_refuses_names_that_climb_out_or_pass_a_symlinked_subfolder(tmp_p
         out.write_text("sub/x.txt", "x")
     assert list(elsewhere.iterdir()) == []
     assert not (tmp_path / "x.txt").exists()
+
+
+def test_written_file_has_the_permissions_open_would_give(tmp_path):
+    mask = os.umask(0o022)
+    try:
+        target = write_text(tmp_path / "a.txt", "x")
+    finally:
+        os.umask(mask)
+    assert target.stat().st_mode & 0o777 == 0o644  # not the temporary file's private 0600
+
+
+def test_force_keeps_the_permissions_of_the_file_it_replaces(tmp_path):
+    target = tmp_path / "a.sh"
+    target.write_text("old")
+    target.chmod(0o750)
+    write_text(target, "new", force=True)
+    assert target.stat().st_mode & 0o777 == 0o750
+
+
+def test_force_never_replaces_what_is_not_a_regular_file(tmp_path):
+    pipe = tmp_path / "pipe.png"
+    os.mkfifo(pipe)
+    with pytest.raises(OutputError, match="not a regular file"):
+        write_text(pipe, "x", force=True)
+    assert pipe.is_fifo()
+
+
+def test_write_with_gives_a_temporary_name_with_the_suffix_and_renames_it(tmp_path):
+    seen = []
+
+    def produce(temporary):
+        seen.append(temporary)
+        temporary.write_bytes(b"GIF89a")
+
+    target = OutputFolder(tmp_path).write_with("run.gif", produce)
+    assert seen[0].parent == tmp_path and seen[0].suffix == ".gif" and seen[0] != target
+    assert target.read_bytes() == b"GIF89a"
+    assert [p.name for p in tmp_path.iterdir()] == ["run.gif"]
+
+
+def test_folder_check_finds_a_symlinked_subfolder_before_anything_is_written(tmp_path):
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    out = OutputFolder(tmp_path / "run")
+    out.root.mkdir()
+    (out.root / "nav-a").symlink_to(elsewhere)
+    with pytest.raises(OutputError, match="nav-a: is a symbolic link"):
+        out.check(["report.md", "nav-a/metrics.json"])
+    with pytest.raises(OutputError, match="symbolic link"):
+        out.sub("nav-a")
+    assert list(out.root.iterdir()) == [out.root / "nav-a"]
+
+
+def test_folder_that_is_a_file_or_a_dangling_link_is_refused_by_check(tmp_path):
+    (tmp_path / "notes.txt").write_text("mine")
+    (tmp_path / "gone").symlink_to(tmp_path / "nowhere")
+    with pytest.raises(OutputError, match="notes.txt: exists and is not a folder"):
+        OutputFolder(tmp_path / "notes.txt").check(["metrics.json"])
+    with pytest.raises(OutputError, match="gone: is a dangling symbolic link"):
+        OutputFolder(tmp_path / "gone").check(["metrics.json"])
+    assert not (tmp_path / "nowhere").exists()
+
+
+def test_a_long_list_of_refusals_is_cut_short(tmp_path):
+    out = OutputFolder(tmp_path)
+    names = [f"f{i}.txt" for i in range(10)]
+    for name in names:
+        (tmp_path / name).write_text("mine")
+    with pytest.raises(OutputError) as info:
+        out.check(names)
+    assert str(info.value).splitlines()[-1] == "... and 7 more"
