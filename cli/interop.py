@@ -23,6 +23,8 @@ class Format(str, Enum):
 
 
 def read_text(path: Path, bad_input: type[Exception]) -> str:
+    if path.exists() and not path.is_file():  # a folder, or a pipe that would block the read for ever
+        raise bad_input(f"{path}: not a regular file")
     try:
         return path.read_text(encoding="utf-8")
     except FileNotFoundError:

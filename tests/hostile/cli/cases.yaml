@@ -271,3 +271,9 @@
 - name: set-value-python-tag
   args: [simulate, "builtin:static_obstacle", -q, -o, run, --set, "robot.start.x=!!python/name:os.system"]
   expect: ["--set robot.start.x=!!python/name:os.system", cannot read the value]
+
+# -- inputs that are no regular file ---------------------------------------------------
+- name: import-from-a-named-pipe
+  setup: {fifos: [pipe.fis]}
+  args: [import, pipe.fis, -o, out.yaml]
+  expect: [pipe.fis, not a regular file]
