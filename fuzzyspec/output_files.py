@@ -247,10 +247,13 @@ class OutputFolder:
     def check(self, names: Iterable[str | Path]) -> None:
         """Refuse now, before anything is written, if any of ``names`` may not be written."""
         check_folder(self.root)
-        problems = []
+        problems, seen = [], set()
         for name in names:
             try:
                 relative = self._relative(name)
+                if relative in seen:  # two outputs of one command under one name: the second would clobber the first
+                    raise OutputError(f"{self.root / relative}: two outputs of this command have this name")
+                seen.add(relative)
                 self._subfolders(relative.parts[:-1], create=False)
                 check_target(self.root / relative, force=self.force, inputs=self.inputs)
             except OutputError as exc:

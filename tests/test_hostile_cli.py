@@ -26,7 +26,7 @@ CASES = yaml.safe_load((REPO / "tests" / "hostile" / "cli" / "cases.yaml").read_
 MEMORY_BYTES = 1 << 30      # 1 GiB of address space
 CPU_SECONDS = 60
 TIMEOUT_S = 120             # wall clock, on a loaded machine; only a hang reaches it
-PLACEHOLDERS = {"{deep}": "[" * 1000 + "]" * 1000, "{long}": "[" + "1, " * 7000 + "1]"}
+PLACEHOLDERS = {"{deep}": "[" * 1000 + "]" * 1000, "{long}": "[" + "1, " * 7000 + "1]", "{longname}": "n" * 300}
 
 
 def fuzzy_diag() -> str:

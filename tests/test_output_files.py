@@ -188,3 +188,8 @@ def test_a_long_list_of_refusals_is_cut_short(tmp_path):
     with pytest.raises(OutputError) as info:
         out.check(names)
     assert str(info.value).splitlines()[-1] == "... and 7 more"
+
+
+def test_two_outputs_of_one_name_are_refused_before_either_is_written(tmp_path):
+    with pytest.raises(OutputError, match="two outputs of this command have this name"):
+        OutputFolder(tmp_path).check(["navigation_1_steering.png", "navigation_1_steering.png"])

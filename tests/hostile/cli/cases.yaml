@@ -16,7 +16,8 @@
 #   fifos:      [PATH]                  a named pipe
 #   readonly:   [PATH]                  chmod 0500 (the case is skipped as root)
 # limits: {fsize: BYTES}                the largest file the command may write (a full disk)
-# args may use {deep}: a --set value nested 1,000 lists deep, {long}: 20,000 characters.
+# args may use {deep}: a --set value nested 1,000 lists deep, {long}: 20,000 characters,
+# {longname}: a file name of 300 characters.
 
 # -- outputs: never overwrite without --force ------------------------------------------
 - name: plot-mf-onto-the-users-png
@@ -277,3 +278,13 @@
   setup: {fifos: [pipe.fis]}
   args: [import, pipe.fis, -o, out.yaml]
   expect: [pipe.fis, not a regular file]
+
+- name: plot-surfaces-two-rule-files-of-one-name
+  setup:
+    copy: {a/navigation.yaml: rulebases/navigation.yaml, b/navigation.yaml: rulebases/navigation.yaml}
+  args: [plot, surfaces, a/navigation.yaml, b/navigation.yaml, -o, surf]
+  expect: [surf/navigation_1_steering.png, two outputs]
+
+- name: plot-mf-file-name-too-long
+  args: [plot, mf, "builtin:navigation", -o, "{longname}.png"]
+  expect: [File name too long]
