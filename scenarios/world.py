@@ -247,6 +247,14 @@ class WorldFile(_Strict):
     reference: ReferenceSpec | None = None
     generated: GeneratedSpec | None = None
 
+    @field_validator("name")
+    @classmethod
+    def _name_is_a_folder_name(cls, value: str) -> str:
+        # simulate writes into runs/NAME by default: "." or ".." would put the files elsewhere
+        if value in (".", ".."):
+            raise ValueError(f"'{value}' cannot name a scenario (it is the name of a folder's own link)")
+        return value
+
 
 # ---------------------------------------------------------------------------------
 # The runtime world (SI, radians)

@@ -288,3 +288,10 @@
 - name: plot-mf-file-name-too-long
   args: [plot, mf, "builtin:navigation", -o, "{longname}.png"]
   expect: [File name too long]
+
+- name: world-named-dot-dot
+  setup:
+    copy: {w.yaml: scenarios/examples/static_obstacle.yaml}
+    replace: {w.yaml: [["name: static_obstacle", "name: .."]]}
+  args: [simulate, w.yaml, -q]
+  expect: ["w.yaml:2:", cannot name a scenario]
