@@ -372,7 +372,8 @@ def simulate(
         raise BadInput(str(exc)) from None
     prepared = prepare.prepare(path, overrides)
     scene = prepared.world
-    folder = OutputFolder(out or fresh_folder(Path("runs") / scene.name), force=force)
+    inputs = (path, *(use.path for use in prepared.hierarchy.files.values()))  # never replaced, even with --force
+    folder = OutputFolder(out or fresh_folder(Path("runs") / scene.name), force=force, inputs=inputs)
     folder.check(runner.output_names(gif=gif))  # before the run, so that a refusal costs none
     if quiet:
         result = runner.run_scenario(scene, folder, gif=gif, hierarchy=prepared.hierarchy)

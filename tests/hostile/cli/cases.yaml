@@ -295,3 +295,8 @@
     replace: {w.yaml: [["name: static_obstacle", "name: .."]]}
   args: [simulate, w.yaml, -q]
   expect: ["w.yaml:2:", cannot name a scenario]
+
+- name: simulate-force-onto-its-own-scenario
+  setup: {copy: {run/metrics.json: scenarios/examples/static_obstacle.yaml}}
+  args: [simulate, run/metrics.json, -q, --force, --out, run]
+  expect: [run/metrics.json, input file]
