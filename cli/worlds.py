@@ -32,6 +32,9 @@ class Family(str, Enum):
     mixed = "mixed"
 
 
+GALLERY_PER_FAMILY = 24  # failures' panels per family by default: a page to look through, not a suite's worth of re-runs
+
+
 class ControllerKind(str, Enum):
     fuzzy = "fuzzy"
     mpc = "mpc"
@@ -107,11 +110,17 @@ def evaluate_command(
     force: bool = typer.Option(False, "--force", help="Replace files that exist in the output folder."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
+    gallery: int = typer.Option(
+        GALLERY_PER_FAMILY, "--gallery", metavar="N",
+        help="Trajectory panels of at most N failures per family, the first N by world name (each is one more run "
+             "and a drawing); 0: none."),
 ) -> None:
     """Run every world below DIR; per family: arrival, clean success, collisions, ... with 95 % intervals."""
     from fuzzy_diag.scenarios import evaluate
 
     _check_jobs(jobs)
+    if gallery < 0:
+        raise typer.BadParameter("must be ≥ 0 (0: no panels)", param_hint="--gallery")
     if not directory.is_dir():
         raise BadInput(f"{directory}: not a folder")
     paths = evaluate.find_worlds(directory)
@@ -123,12 +132,13 @@ def evaluate_command(
         _need_scipy()
     folder = OutputFolder(out or fresh_folder(Path("runs") / f"evaluate-{directory.resolve().name}"
                                               + ("-mpc" if controller == ControllerKind.mpc else "")), force=force)
-    check_outputs(folder, evaluate.output_names(worlds, directory))
+    check_outputs(folder, evaluate.output_names(worlds, directory, gallery))
     begun = time.perf_counter()
     with progress_bar(len(worlds), f"evaluating {len(worlds)} worlds", quiet) as bar:
         with cluster_errors():
-            runs = evaluate.run_worlds(worlds, jobs=jobs, root=directory, on_progress=bar.update, scheduler=scheduler)
-    conditions = {"directory": str(directory), "n": len(runs), "jobs": jobs, "scheduler": scheduler,
+            runs = evaluate.run_worlds(worlds, jobs=jobs, root=directory, gallery=gallery, on_progress=bar.update,
+                                       scheduler=scheduler)
+    conditions = {"directory": str(directory), "n": len(runs), "jobs": jobs, "scheduler": scheduler, "gallery": gallery,
                   "controller": ", ".join(f"{k} ({v})" for k, v in sorted(kinds.items())),
                   "wall_s": time.perf_counter() - begun}
     files = evaluate.write_outputs(runs, folder, directory, conditions)
@@ -137,8 +147,10 @@ def evaluate_command(
         typer.echo(evaluate.family_table(evaluate.summarise(group)))
     typer.echo(f"\n{len(runs)} worlds in {conditions['wall_s']:.0f} s, {evaluate.where_run(conditions)}; "
                f"intervals are 95 % Wilson score intervals")
-    typer.echo(f"wrote {files['report']}, {files['results']}, {files['summary']} and the failures' panels in "
-               f"{folder.root}/gallery/")
+    panels = sum(r.panel_png is not None for r in runs)
+    typer.echo(f"wrote {files['report']}, {files['results']}, {files['summary']}"
+               + (f" and {panels} failures' panels in {folder.root}/gallery/ (--gallery {gallery} per family)"
+                  if panels else ""))
 
 
 def _need_scipy() -> None:

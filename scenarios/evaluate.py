@@ -4,11 +4,14 @@
 ``fuzzy-diag worlds generate`` or written by hand) and writes:
 
 * ``report.md``: per family the rates below, each with its 95 % Wilson score interval,
-  the median and 90th percentile of the final front-centre-to-fault distance, then the
-  trajectory panel of every run that was not a clean success;
+  the median and 90th percentile of the final front-centre-to-fault distance, then every
+  run that was not a clean success, with the trajectory panels of the first
+  ``gallery`` of them per family (by world name: the same ones however the worlds ran);
 * ``results.csv``: one row per world;
 * ``summary.json``: the per-family figures, for scripts;
-* ``gallery/NAME.png``: the failures' trajectory panels.
+* ``gallery/NAME.png``: those failures' trajectory panels (a panel means running the
+  world again with its samples kept, and drawing it: the cap keeps a suite with many
+  failures from spending most of its time there).
 
 Rates (metrics.json's labels, scenarios/runner.py): *arrived* (stopped with the front
 centre within the arrive radius, 0.3 m in generated worlds, no contact); *clean success*
@@ -110,12 +113,13 @@ def not_clean(metrics: dict) -> bool:
 
 
 def run_worlds(worlds: Sequence[World], *, jobs: int = 1, root: Path | None = None,
-               panel_when: Callable[[dict], bool] | None = not_clean,
+               panel_when: Callable[[dict], bool] | None = not_clean, gallery: int | None = None,
                on_progress: Callable[[int], None] | None = None, scheduler: str | None = None) -> list[WorldRun]:
     """Run every world to its end (:func:`.batch.run_worlds`: lockstep chunks, here, in
     ``jobs`` worker processes or on the Dask ``scheduler``); results in the order given.
-    ``panel_when(metrics)`` says which runs get a trajectory panel (PNG): those worlds run
-    once more, together, with their samples kept (the same runs, bit for bit). A world's
+    ``panel_when(metrics)`` says which runs may get a trajectory panel (PNG), at most
+    ``gallery`` per family (:func:`gallery_choice`; None: all): those worlds run once
+    more, together, with their samples kept (the same runs, bit for bit). A world's
     ``wall_s`` is its chunk's wall time shared out by steps (lockstep worlds run together).
     ``on_progress(n)`` after each chunk of n worlds."""
     from .batch import run_worlds as run_many
@@ -132,7 +136,10 @@ def run_worlds(worlds: Sequence[World], *, jobs: int = 1, root: Path | None = No
 
     results = run_many(worlds, jobs=jobs, scheduler=scheduler, on_chunk=chunk_done)
     walls = _shared_walls(results, chunk_walls)
-    shown = [k for k, r in enumerate(results) if panel_when is not None and panel_when(r.metrics)]
+    wanted = [k for k, r in enumerate(results) if panel_when is not None and panel_when(r.metrics)]
+    shown = gallery_choice([(family_and_kind(worlds[k], root)[0], results[k].metrics["scenario"], str(worlds[k].source))
+                            for k in wanted], gallery)
+    shown = [wanted[i] for i in shown]
     panels = dict(zip(shown, _panels([worlds[k] for k in shown], [results[k].hierarchy for k in shown],
                                      [family_and_kind(worlds[k], root)[1] for k in shown], jobs, scheduler)))
     runs = []
@@ -141,6 +148,19 @@ def run_worlds(worlds: Sequence[World], *, jobs: int = 1, root: Path | None = No
         controller = world.spec.controller.kind if world.spec is not None else "fuzzy"
         runs.append(WorldRun(world.source, family, kind, controller, result.metrics, wall, panels.get(k)))
     return runs
+
+
+def gallery_choice(candidates: Sequence[tuple[str, str, str]], per_family: int | None) -> list[int]:
+    """Which of the ``candidates`` (family, world name, file) get a panel: the first
+    ``per_family`` of each family by name, then file (None: all); indices, in the order given."""
+    if per_family is None:
+        return list(range(len(candidates)))
+    families: dict[str, list[int]] = {}
+    for i, (family, _, _) in enumerate(candidates):
+        families.setdefault(family, []).append(i)
+    keep = {i for members in families.values()
+            for i in sorted(members, key=lambda i: candidates[i][1:])[:per_family]}
+    return [i for i in range(len(candidates)) if i in keep]
 
 
 def _panels(worlds: Sequence[World], controllers: list, kinds: list[str], jobs: int, scheduler: str | None) -> list[bytes]:
@@ -374,10 +394,14 @@ def report_markdown(runs: Sequence[WorldRun], root: Path, conditions: dict) -> s
 
 
 def gallery_sections(groups: dict[str, list[WorldRun]], root: Path) -> list[str]:
-    lines = ["## Failures", "", "Every run that was not a clean success, with its trajectory panel.", ""]
+    lines = ["## Failures", "", "Every run that was not a clean success, and the trajectory panels of the first "
+             "of them by world name (`--gallery`).", ""]
     for family, group in groups.items():
         failed = [r for r in group if not r.metrics["clean_success"]]
         lines += [f"### {family}: {len(failed)} of {len(group)}", ""]
+        drawn = sum(r.panel_png is not None for r in failed)
+        if drawn < len(failed):
+            lines += [f"Panels of {drawn} of them.", ""]
         for r in failed:
             m = r.metrics
             lines.append(f"- **{r.name}** ({r.kind}): {verdict(m)}; final distance "
@@ -403,6 +427,8 @@ def write_outputs(runs: Sequence[WorldRun], folder: OutputFolder, root: Path, co
     return files
 
 
-def output_names(worlds: Sequence[World], root: Path) -> list[str]:
-    """Every file evaluate may write, to check before anything runs."""
-    return ["report.md", "results.csv", "summary.json"] + [gallery_name(w.source, root) for w in worlds]
+def output_names(worlds: Sequence[World], root: Path, gallery: int | None = None) -> list[str]:
+    """Every file evaluate may write, to check before anything runs (any world may fail,
+    so every world's panel unless ``gallery`` is 0)."""
+    panels = [] if gallery == 0 else [gallery_name(w.source, root) for w in worlds]
+    return ["report.md", "results.csv", "summary.json"] + panels

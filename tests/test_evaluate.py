@@ -95,6 +95,49 @@ def test_the_gallery_holds_exactly_the_runs_that_were_not_clean(evaluated):
     assert "## hand" in report and "| clean success |" in report
 
 
+@pytest.fixture(scope="module")
+def failing_suite(tmp_path_factory):
+    """Two families of worlds that all run out of time (2 s), files named against the
+    order of the worlds' names: hand c, a, b and more e, f, d (file0, file1, file2)."""
+    root = tmp_path_factory.mktemp("failing")
+    text = (EXAMPLES / "navigation.yaml").read_text().replace("time_limit_s: 90", "time_limit_s: 2")
+    for folder, names in (("hand", "cab"), ("more", "efd")):
+        (root / folder).mkdir()
+        for k, name in enumerate(names):
+            (root / folder / f"file{k}.yaml").write_text(text.replace("name: navigation", f"name: {name}"))
+    return root
+
+
+def test_the_gallery_draws_the_first_n_failures_of_each_family_by_name(failing_suite, tmp_path):
+    result = CliRunner().invoke(app, ["evaluate", str(failing_suite), "-o", str(tmp_path / "out"), "--gallery", "2"])
+    assert result.exit_code == 0, result.output
+    pictures = sorted(p.name for p in (tmp_path / "out" / "gallery").glob("*.png"))
+    assert pictures == ["hand__file1.png", "hand__file2.png", "more__file0.png", "more__file2.png"]  # a b; d e
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert report.count("Panels of 2 of them.") == 2
+    assert all(f"- **{name}** (—): timeout" in report for name in "abcdef")  # every failure still listed
+    assert "4 failures' panels" in result.output
+    assert json.loads((tmp_path / "out" / "summary.json").read_text())["conditions"]["gallery"] == 2
+
+
+def test_gallery_zero_draws_nothing_and_a_negative_one_is_refused(failing_suite, tmp_path):
+    result = CliRunner().invoke(app, ["evaluate", str(failing_suite), "-o", str(tmp_path / "out"), "--gallery", "0"])
+    assert result.exit_code == 0, result.output
+    assert not (tmp_path / "out" / "gallery").exists() and "panels" not in result.output
+    assert "- **a** (—): timeout" in (tmp_path / "out" / "report.md").read_text()
+    refused = CliRunner().invoke(app, ["evaluate", str(failing_suite), "-o", str(tmp_path / "other"), "--gallery", "-1"])
+    assert refused.exit_code == 2 and "--gallery" in refused.output
+    assert not (tmp_path / "other").exists()
+
+
+def test_the_gallery_choice_is_by_family_then_name_whatever_the_order():
+    candidates = [("x", "b", "1"), ("y", "z", "2"), ("x", "a", "3"), ("x", "a", "0"), ("y", "c", "4")]
+    assert evaluate.gallery_choice(candidates, 2) == [1, 2, 3, 4]  # in the order given
+    assert evaluate.gallery_choice(candidates, 1) == [3, 4]
+    assert evaluate.gallery_choice(candidates, None) == [0, 1, 2, 3, 4]
+    assert evaluate.gallery_choice(candidates, 0) == []
+
+
 def test_the_tables_are_printed_without_a_bar_off_a_terminal(evaluated):
     _, output = evaluated
     assert "| arrived | 1/2 | 50 % |" in output          # the 'hand' family

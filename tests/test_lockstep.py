@@ -120,6 +120,23 @@ def test_two_hundred_generated_worlds_run_the_same_in_lockstep():
     assert {"arrived", "collision"} <= outcomes and outcomes & {"timeout", "stalled", "waiting"}
 
 
+@pytest.mark.parametrize("overrides", [
+    ("hierarchy.moving_obstacles.relative_to=current_motion", "hierarchy.moving_obstacles.block=fault_direction",
+     "hierarchy.equipment.bearing_blend_m=0"),   # the paper's definitions
+    ("hierarchy.switching.min_dwell_s=0", "hierarchy.switching.release_threshold=0.5",
+     "hierarchy.moving_obstacles.dodge_tie_m=0.4", "hierarchy.safety_boundary.distance=centre"),
+])
+def test_the_hierarchys_other_choices_run_the_same_in_lockstep(overrides):
+    worlds = [w for w in random_worlds(48, seed=21) if w.obstacles][:24]
+    controller = batch.hierarchy_of(worlds[0], overrides)
+    one = [runner.run(w, hierarchy=controller) for w in worlds]
+    many = lockstep.run_lockstep(worlds, controller, keep_samples=False)
+    for a, b in zip(one, many):
+        assert_same_run(a, b)
+    modes = {m for r in one for m in r.modes()}
+    assert modes == {"navigation", "avoid_static", "avoid_dynamic"}
+
+
 def test_perturbed_section_6_worlds_with_microphone_noise_run_the_same_in_lockstep(controller):
     worlds = generated_worlds(60, seed=13)
     one = [runner.run(w, hierarchy=controller) for w in worlds]
