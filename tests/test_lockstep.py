@@ -158,6 +158,122 @@ def test_a_world_runs_the_same_alone_and_in_any_batch(controller):
         assert a.metrics == b.metrics
 
 
+class RandomPerceptions:
+    """Open-loop senses for N robots, a random walk over steps: walls (a corner, a third
+    wall for some), 0–3 obstacles each (still, creeping below the moving threshold,
+    moving, changing now and then, or keeping pace with the robot), robots leaving as the
+    lockstep runner drops them.
+    Each step gives the one-robot Perceptions and the same numbers as a Sensed."""
+
+    NAMES = ("pillar", "cart", "box")  # slot order is not name order: the priority ties
+
+    def __init__(self, n: int, seed: int):
+        rng = self.rng = np.random.default_rng(seed)
+        self.n = n
+        self.rows = np.arange(n)
+        self.centre = rng.uniform(0.5, 3.0, (n, 2))
+        self.heading = rng.uniform(-math.pi, math.pi, n)
+        self.speed = rng.uniform(0.0, 0.1, n)
+        self.raw = rng.uniform(0.1, 1.0, (n, 16))
+        self.walls = rng.uniform(0.0, 1.2, (n, 3))
+        self.wall_bearing = rng.uniform(-math.pi, math.pi, (n, 3))
+        self.walls_present = np.ones((n, 3), dtype=bool)
+        self.walls_present[::3, 2] = False
+        self.present = np.arange(3)[None, :] < (np.arange(n) % 4)[:, None]
+        self.offset = rng.uniform(-1.0, 1.0, (n, 3, 2))
+        self.velocity = np.zeros((n, 3, 2))
+        self.radius = rng.uniform(0.1, 0.25, (n, 3))
+        for k in range(n):
+            for m in range(3):
+                self._new_velocity(k, m)
+
+    def _new_velocity(self, k: int, m: int) -> None:
+        speed = self.rng.choice([0.0, 0.005, self.rng.uniform(0.03, 0.2)])
+        angle = self.rng.uniform(-math.pi, math.pi)
+        self.velocity[k, m] = speed * math.cos(angle), speed * math.sin(angle)
+
+    def advance(self, dt: float) -> None:
+        rng, n = self.rng, self.n
+        self.heading = (self.heading + rng.normal(0.0, 0.05, n) + math.pi) % (2 * math.pi) - math.pi
+        self.speed = np.clip(self.speed + rng.normal(0.0, 0.01, n), 0.0, 0.1)
+        self.centre += dt * self.speed[:, None] * np.stack([np.cos(self.heading), np.sin(self.heading)], axis=1)
+        self.raw *= np.exp(rng.normal(0.0, 0.1, self.raw.shape))
+        self.walls = np.abs(self.walls + rng.normal(0.0, 0.02, self.walls.shape))
+        self.wall_bearing = (self.wall_bearing + rng.normal(0.0, 0.05, self.wall_bearing.shape) + math.pi) % (2 * math.pi) - math.pi
+        self.offset += dt * self.velocity + rng.normal(0.0, 0.01, self.offset.shape)
+        for k, m in zip(*np.nonzero(rng.random((n, 3)) < 0.01)):
+            self._new_velocity(k, m)
+        # every fifth robot's first obstacle keeps pace with it (at v_max along its heading): no relative path
+        pace = np.arange(n) % 5 == 0
+        self.velocity[pace, 0] = 0.1 * np.stack([np.cos(self.heading[pace]), np.sin(self.heading[pace])], axis=1)
+
+    def drop(self, keep: np.ndarray) -> None:
+        self.rows = self.rows[keep]
+
+    def now(self, t: float):
+        from fuzzy_diag.scenarios import array_controller, sensing
+
+        r = self.rows
+        heading = self.heading[r]
+        vx, vy = self.speed[r] * np.cos(heading), self.speed[r] * np.sin(heading)
+        intensities = self.raw[r] / self.raw[r].max(axis=1, keepdims=True)
+        walls = np.where(self.walls_present[r], self.walls[r], np.inf)
+        boundary = np.maximum(0.0, walls.min(axis=1) - 0.3)
+        ox, oy = self.centre[r, None, 0] + self.offset[r, :, 0], self.centre[r, None, 1] + self.offset[r, :, 1]
+        dx, dy = ox - self.centre[r, None, 0], oy - self.centre[r, None, 1]
+        centre_distance = np.sqrt(dx * dx + dy * dy)
+        clearance = centre_distance - 0.2 - self.radius[r]
+        bearing = (np.arctan2(dy, dx) - heading[:, None] + np.pi) % (2.0 * np.pi) - np.pi
+        rank = np.array([sorted(self.NAMES).index(name) for name in self.NAMES])
+        sensed = array_controller.Sensed(
+            t, r, self.centre[r, 0], self.centre[r, 1], np.full(len(r), 0.429), np.full(len(r), 0.19), heading, vx, vy,
+            intensities, boundary, walls, self.wall_bearing[r], self.present[r], np.tile(rank, (len(r), 1)), ox, oy,
+            self.velocity[r, :, 0], self.velocity[r, :, 1], self.radius[r], centre_distance, clearance, bearing)
+        perceptions = []
+        for j, k in enumerate(r.tolist()):
+            views = sorted((sensing.WallView(f"w{w}", float(walls[j, w]), float(self.wall_bearing[k, w]))
+                            for w in range(3) if self.walls_present[k, w]), key=lambda v: v.distance)
+            equipment = sensing.EquipmentView(views[0].wall, views[0].distance, float(boundary[j]), views[0].bearing,
+                                              tuple(views))
+            obstacles = tuple(sensing.ObstacleView(
+                self.NAMES[m], float(self.radius[k, m]), (float(ox[j, m]), float(oy[j, m])),
+                (float(self.velocity[k, m, 0]), float(self.velocity[k, m, 1])), float(centre_distance[j, m]),
+                float(clearance[j, m]), float(bearing[j, m])) for m in range(3) if self.present[k, m])
+            perceptions.append(sensing.Perception(
+                t, (float(self.centre[k, 0]), float(self.centre[k, 1])), (0.429, 0.19), float(heading[j]),
+                float(self.speed[k]), (float(vx[j]), float(vy[j])),
+                dict(zip(sensing.MICROPHONES, intensities[j].tolist())), equipment, obstacles))
+        return perceptions, sensed
+
+
+@pytest.mark.parametrize("overrides", [(), ("hierarchy.moving_obstacles.dodge_tie_m=0.5",)])
+def test_the_array_controller_decides_as_the_one_robot_controller_step_by_step(overrides):
+    # Open loop, so that every robot meets many switches, dwells, ties and committed sides;
+    # the same bits: decisions (every assessment, the dodge too) and commands.
+    from fuzzy_diag.scenarios import array_controller, controller as one_robot
+
+    h = batch.hierarchy_of(world.load_world(PAPER[0]), overrides)
+    senses = RandomPerceptions(40, seed=4)
+    many = array_controller.ArrayController(h, 40, 3)
+    ones = [one_robot.HierarchicalController(h) for _ in range(40)]
+    modes, dodges = set(), 0
+    for k in range(240):
+        t = 0.0 if k == 0 else k * 0.05
+        if k in (80, 160):
+            senses.drop(np.arange(len(senses.rows)) % 3 != 1)
+        perceptions, sensed = senses.now(t)
+        acceleration, steering, decisions = many.decide(sensed)
+        for j, (n, p) in enumerate(zip(senses.rows.tolist(), perceptions)):
+            command, decision = ones[n].decide(p)
+            names = senses.NAMES[:int(senses.present[n].sum())]
+            assert decisions.decision(j, names) == decision, (k, n)
+            assert (acceleration[j], steering[j]) == (command.acceleration, command.steering), (k, n)
+            modes.add(decision.mode)
+            dodges += any(a.dodge != 0.0 for a in decision.assessments)
+        senses.advance(0.05)
+    assert modes == {"navigation", "avoid_static", "avoid_dynamic"} and dodges > 100
+
+
 def test_a_rule_file_that_holds_its_output_runs_one_world_at_a_time():
     # 'hold' keeps the last output per compiled system, state the batch path does not keep
     # per robot: such worlds run through the one-robot runner, whatever the batch size
