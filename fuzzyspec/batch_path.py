@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
 
+from .finite import NotFinite
 from .membership_kernels import array_kernel, wrapped_array_kernel
 from .norms import S_NORM_ARRAYS, T_NORM_ARRAYS, hedged_array
 from .rule_tables import RuleTables
@@ -80,7 +81,10 @@ class BatchPath:
                 part = {k: np.repeat(v, 2) for k, v in part.items()}
             strengths = self.strengths(part)
             for plan in self.outputs:
-                out[plan.name][start:start + size] = plan.batch(strengths, part)[:size]
+                try:
+                    out[plan.name][start:start + size] = plan.batch(strengths, part)[:size]
+                except NotFinite as exc:  # (a single point was doubled above: column 1 is column 0)
+                    raise NotFinite(exc.what, None if exc.column is None else start + min(exc.column, size - 1)) from None
         return {k: v.reshape(shape) for k, v in out.items()}
 
     def memberships(self, part: Mapping[str, np.ndarray]) -> np.ndarray:

@@ -19,6 +19,8 @@ import re
 from dataclasses import dataclass
 from typing import Union
 
+from .limits import MAX_CONDITION_DEPTH
+
 HEDGE_WORDS = ("not", "very", "somewhat", "extremely", "seldom")
 KEYWORDS = frozenset({"and", "or", "is", "any", *HEDGE_WORDS})
 _TOKEN = re.compile(r"\s*(?:(?P<paren>[()])|(?P<word>[A-Za-z_][A-Za-z0-9_]*)|(?P<other>\S))")
@@ -74,6 +76,7 @@ def _tokens(text: str) -> list[tuple[str, str, int]]:
 class _Parser:
     def __init__(self, tokens: list[tuple[str, str, int]], end: int):
         self.tokens, self.end, self.position = tokens, end, 0
+        self.depth = 0  # brackets open: bounded, so Python's recursion limit is never reached
 
     def peek(self) -> str | None:
         return self.tokens[self.position][1] if self.position < len(self.tokens) else None
@@ -102,7 +105,12 @@ class _Parser:
     def primary(self) -> Tree:
         kind, word, offset = self.take("'VARIABLE is LABEL' or '('")
         if word == "(":
+            self.depth += 1
+            if self.depth > MAX_CONDITION_DEPTH:
+                raise ConditionError(f"brackets nested more than {MAX_CONDITION_DEPTH} deep, the most a condition may nest "
+                                     "(docs/rule-files.md, Limits)", offset)
             inner = self.condition()
+            self.depth -= 1
             kind, closing, at = self.take("')'")
             if closing != ")":
                 raise ConditionError(f"expected ')' but found '{closing}'", at)

@@ -13,7 +13,8 @@ from typing import Callable
 
 import numpy as np
 
-# Memberships this close to the maximum count as "at the maximum" (grid round-off).
+# Memberships within this fraction of the maximum count as "at the maximum" (grid
+# round-off). Relative: a set whose peak is 1e-15 has its own maximum, not every point.
 _AT_MAXIMUM = 1e-12
 
 
@@ -49,7 +50,7 @@ def bisector(y: np.ndarray, mu: np.ndarray) -> np.ndarray:
 
 def _maximum_mask(mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     peak = mu.max(axis=-1, keepdims=True)
-    return (mu >= peak - _AT_MAXIMUM) & (peak > 0), peak[..., 0] > 0
+    return (mu >= peak - _AT_MAXIMUM * peak) & (peak > 0), peak[..., 0] > 0
 
 
 def mean_of_maximum(y: np.ndarray, mu: np.ndarray) -> np.ndarray:

@@ -124,7 +124,10 @@ class ExactCentroid:
     def __init__(self, terms: Mapping[str, Term], lo: float, hi: float, implication: str):
         self.n_terms = len(terms)
         self.product = implication == "product"
-        self.intervals = elementary_intervals(list(terms.values()), lo, hi)
+        self.terms = list(terms.values())
+        self.intervals = elementary_intervals(self.terms, lo, hi)
+        # Where a set of zero area can still be non-zero: the terms' corners in the range.
+        self.corners = sorted({x for term in self.terms for x, _ in term.breakpoints() or () if lo <= x <= hi})
         self.n_pieces = 8 * len(self.intervals)  # the sorted version's arrays per point, roughly
         if self.product:
             self._batch_tables()
@@ -133,11 +136,32 @@ class ExactCentroid:
 
     def scalar(self, alpha: Sequence[float]) -> float:
         """The centroid for term levels ``alpha``; NaN when the aggregated set is empty."""
-        return self._sorted_scalar(alpha) if self.product else self._pieces_scalar(alpha)
+        value = self._sorted_scalar(alpha) if self.product else self._pieces_scalar(alpha)
+        return self.zero_area(alpha) if value != value else value
 
     def batch(self, alpha: np.ndarray) -> np.ndarray:
         """Centroids for ``alpha`` of shape (n_terms, B); NaN where the set is empty."""
-        return self._sorted_batch(alpha) if self.product else self._pieces_batch(alpha)
+        if self.product:
+            values = self._sorted_batch(alpha)
+        elif self._subsets:
+            values = self._pieces_batch(alpha)
+        else:
+            values = np.full(alpha.shape[1], np.nan)
+        for b in np.nonzero(np.isnan(values) & (alpha.max(axis=0) > 0.0))[0]:
+            values[b] = self.zero_area(alpha[:, b].tolist())
+        return values
+
+    def zero_area(self, alpha: Sequence[float]) -> float:
+        """The centroid of a set that fired but has zero area (only zero-width terms, such as
+        triangle(a=0, b=0, c=0)): its spikes' positions weighted by their heights — what the
+        gridded centroid gives when the spikes lie on grid points. NaN if nothing is left."""
+        weight = moment = 0.0
+        for x in self.corners:
+            degrees = [term.mu(x) for term in self.terms]
+            f = max((a * m if self.product else min(a, m)) for a, m in zip(alpha, degrees))
+            weight += f
+            moment += f * x
+        return moment / weight if weight > 0.0 else float("nan")
 
     # -- min implication: inclusion–exclusion over clipped lines -------------------------
     def _piece_tables(self, pieces: list[_Piece]) -> None:

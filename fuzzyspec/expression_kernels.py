@@ -55,6 +55,8 @@ def _sgn(x: float) -> float:
 
 
 def _wrap(x: float, period: float = 360.0) -> float:
+    if period == 0.0:
+        return math.nan  # numpy's x % 0 (Python's raises): reported as a consequent that is not finite
     half = period / 2.0
     return (x + half) % period - half
 

@@ -16,6 +16,7 @@ never vanishes, for "turn toward the fault, left on a tie"), ``abs``, ``min``, `
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 from typing import Callable, Mapping, Union
@@ -23,6 +24,7 @@ from typing import Callable, Mapping, Union
 import numpy as np
 
 from .errors import did_you_mean
+from .limits import MAX_EXPRESSION_DEPTH, MAX_EXPRESSION_NODES
 
 Value = Union[float, np.ndarray]
 
@@ -32,9 +34,11 @@ def _side(x: Value) -> Value:
 
 
 def _wrap(x: Value, period: Value = 360.0) -> Value:
-    """x wrapped into [-period/2, period/2): the difference of two angles."""
+    """x wrapped into [-period/2, period/2): the difference of two angles (NaN for a period
+    of 0, which the engine then reports as a consequent that is not a finite number)."""
     half = np.asarray(period) / 2.0
-    return (np.asarray(x) + half) % np.asarray(period) - half
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return (np.asarray(x) + half) % np.asarray(period) - half
 
 
 # name -> (function, fewest arguments, most arguments or None for any number)
@@ -122,10 +126,40 @@ def _tokens(text: str) -> list[tuple[str, str, int]]:
 
 
 class _Parser:
+    """Recursive descent, with the nesting counted so that Python's own recursion limit is
+    never what stops a long expression: past :data:`MAX_EXPRESSION_DEPTH` levels (brackets,
+    signs and calls, or operators chained in a tree: a sum of n terms is n − 1 levels) or
+    :data:`MAX_EXPRESSION_NODES` parts, the expression is refused at the place it crosses."""
+
     def __init__(self, text: str):
         self.text = text
         self.tokens = _tokens(text)
         self.i = 0
+        self.nesting = 0
+        self.heights: dict[int, int] = {}   # id(node) -> levels from it down to its deepest leaf
+
+    def made(self, node: Node, *children: Node) -> Node:
+        """Record ``node``'s height; refuse it when the tree grows past the limits."""
+        height = 1 + max((self.heights[id(c)] for c in children), default=0)
+        self.heights[id(node)] = height
+        if height > MAX_EXPRESSION_DEPTH:
+            raise ExpressionError(f"nested more than {MAX_EXPRESSION_DEPTH} levels deep at position {self.position()}, "
+                                  "the most an expression may nest (a sum of n terms counts n − 1; docs/rule-files.md, Limits)")
+        if len(self.heights) > MAX_EXPRESSION_NODES:
+            raise ExpressionError(f"more than {MAX_EXPRESSION_NODES} numbers, names and operators at position {self.position()}, "
+                                  "the most an expression may hold (docs/rule-files.md, Limits)")
+        return node
+
+    def enter(self) -> None:
+        """One level deeper (a bracket, a sign, a call's arguments)."""
+        self.nesting += 1
+        if self.nesting > MAX_EXPRESSION_DEPTH:
+            raise ExpressionError(f"nested more than {MAX_EXPRESSION_DEPTH} levels deep at position {self.position()}, "
+                                  "the most an expression may nest (docs/rule-files.md, Limits)")
+
+    def position(self) -> int:
+        token = self.tokens[min(self.i, len(self.tokens)) - 1] if self.tokens else None
+        return token[2] if token else 1
 
     def peek(self) -> tuple[str, str, int] | None:
         return self.tokens[self.i] if self.i < len(self.tokens) else None
@@ -152,34 +186,44 @@ class _Parser:
         node = self.term()
         while (tok := self.peek()) and tok[1] in "+-" and tok[0] == "op":
             self.take()
-            node = Binary(tok[1], node, self.term())
+            right = self.term()
+            node = self.made(Binary(tok[1], node, right), node, right)
         return node
 
     def term(self) -> Node:
         node = self.unary()
         while (tok := self.peek()) and tok[1] in "*/" and tok[0] == "op":
             self.take()
-            node = Binary(tok[1], node, self.unary())
+            right = self.unary()
+            node = self.made(Binary(tok[1], node, right), node, right)
         return node
 
     def unary(self) -> Node:
         tok = self.peek()
         if tok and tok[0] == "op" and tok[1] in "+-":
             self.take()
-            return Unary(tok[1], self.unary())
+            self.enter()
+            operand = self.unary()
+            self.nesting -= 1
+            return self.made(Unary(tok[1], operand), operand)
         return self.atom()
 
     def atom(self) -> Node:
         kind, value, pos = self.take()
         if kind == "number":
-            return Number(float(value))
+            number = float(value)
+            if not math.isfinite(number):
+                raise ExpressionError(f"the number {value} at position {pos} is too large (beyond ±1.8e308, a double's range)")
+            return self.made(Number(number))
         if kind == "name":
             if (nxt := self.peek()) and nxt[1] == "(":
                 return self.call(value, pos)
-            return Name(value)
+            return self.made(Name(value))
         if value == "(":
+            self.enter()
             node = self.expr()
             self.take(")")
+            self.nesting -= 1
             return node
         raise ExpressionError(f"unexpected {value!r} at position {pos}")
 
@@ -187,16 +231,18 @@ class _Parser:
         if function not in FUNCTIONS:
             raise ExpressionError(f"unknown function '{function}'{did_you_mean(function, FUNCTIONS)} at position {pos}")
         self.take("(")
+        self.enter()
         arguments = [self.expr()]
         while (tok := self.peek()) and tok[1] == ",":
             self.take()
             arguments.append(self.expr())
         self.take(")")
+        self.nesting -= 1
         _, fewest, most = FUNCTIONS[function]
         if len(arguments) < fewest or (most is not None and len(arguments) > most):
             expected = f"{fewest}" if fewest == most else f"{fewest} to {most}" if most else f"at least {fewest}"
             raise ExpressionError(f"'{function}' takes {expected} argument(s), got {len(arguments)}")
-        return Call(function, tuple(arguments))
+        return self.made(Call(function, tuple(arguments)), *arguments)
 
 
 def parse(text: str | float | int) -> Node:
@@ -204,6 +250,8 @@ def parse(text: str | float | int) -> Node:
     if isinstance(text, bool):
         raise ExpressionError(f"expected a number or an expression, got {text!r}")
     if isinstance(text, (int, float)):
+        if not math.isfinite(float(text)):
+            raise ExpressionError(f"{text!r} is not a finite number")
         return Number(float(text))
     return _Parser(str(text)).parse()
 
@@ -271,7 +319,10 @@ def _fold(node: Node, constants: Mapping[str, float], variables: set[str] | froz
         return Binary(node.op, left, right)
     arguments = tuple(_fold(a, constants, variables) for a in node.arguments)
     if all(isinstance(a, Number) for a in arguments):
-        return Number(float(_evaluate(Call(node.function, arguments), {})))
+        value = float(_evaluate(Call(node.function, arguments), {}))
+        if not np.isfinite(value):
+            raise ExpressionError(f"'{Call(node.function, arguments).text()}' is not a finite number (a period of 0?)")
+        return Number(value)
     return Call(node.function, arguments)
 
 

@@ -23,6 +23,7 @@ from .batch_path import BatchPath
 from .defuzzifiers import DEFUZZIFIERS
 from .errors import EvaluationError, did_you_mean
 from .exact_centroid import ExactCentroid
+from .finite import NotFinite, check_outputs, empty_set_problem, finite_consequents, rule_label
 from .expressions import BoundExpression
 from .output_plans import MamdaniPlan, TakagiSugenoPlan
 from .rule_tables import build_rule_tables
@@ -163,6 +164,7 @@ class FuzzySystem:
         self._weights = np.array([rule.weight for rule in self.rules])
         self._weight_list = [rule.weight for rule in self.rules]
         self._rules_of = {o: [k for k, r in enumerate(self.rules) if o in r.consequents] for o in self.output_names}
+        self._labels = [rule_label(r.origin, r.location) for r in self.rules]
         self._held: dict[str, float | None] = {o: None for o in self.output_names}
         self._universe = {o: self._grid(o) for o in self.output_names} if self.type == "mamdani" else {}
         self._mamdani_tables = {o: self._mamdani_table(o) for o in self._universe}
@@ -215,8 +217,20 @@ class FuzzySystem:
         if _plain_numbers(values) or all(isinstance(v, (float, int)) or np.ndim(v) == 0 for v in values.values()):
             return self._scalar_path(values)
         x, _ = self._read(values)
-        out = self._batch_path(x)
+        try:
+            out = self._batch_path(x)
+        except NotFinite as exc:
+            raise self._not_finite(exc, x) from None
         return {o: self._no_rule_fired(o, v, ~np.isnan(v), x) for o, v in out.items()}
+
+    def _not_finite(self, exc: NotFinite, x: Mapping[str, np.ndarray | float]) -> EvaluationError:
+        """``exc`` as the user reads it: the file, what is not finite, and the point."""
+        def at(v) -> float:
+            a = np.asarray(v, dtype=float)
+            return float(a if a.ndim == 0 else a.reshape(-1)[exc.column or 0])
+        where = "" if exc.column is None or all(np.ndim(v) == 0 for v in x.values()) else f" at {np.unravel_index(exc.column, np.shape(next(iter(x.values()))))}"
+        point = ", ".join(f"{k}={at(v):g}" for k, v in x.items())
+        return EvaluationError(f"{self.source}: {exc.what}{where} ({point})")
 
     def evaluate_reference(self, values: Mapping[str, float | np.ndarray]) -> dict[str, float | np.ndarray]:
         """The same numbers as :meth:`evaluate` by the plain, rule-by-rule numpy route.
@@ -225,7 +239,10 @@ class FuzzySystem:
         """
         x, scalar = self._read(values)
         strengths = self._strengths(x)
-        out = {o: self._output(o, strengths, x)[0] for o in self.output_names}
+        try:
+            out = {o: self._output(o, strengths, x)[0] for o in self.output_names}
+        except NotFinite as exc:
+            raise self._not_finite(exc, x) from None
         if scalar:
             return {o: float(v) for o, v in out.items()}
         return out
@@ -238,12 +255,12 @@ class FuzzySystem:
             clip = (spec.range.min, spec.range.max) if spec.range is not None else None
             return TakagiSugenoPlan(name, rows, [self.rules[k].consequents[name] for k in rows], len(self.rules),  # type: ignore[misc]
                                     spec.circular.period if spec.circular else None, clip,
-                                    weighted_sum=_ts_method(spec) == "weighted_sum")
+                                    weighted_sum=_ts_method(spec) == "weighted_sum", labels=self._labels)
         y, term_mu, term_of_rule = self._mamdani_tables[name]
         ops = self.spec.operators
         return MamdaniPlan(name, rows, term_of_rule, term_mu.shape[0], y, term_mu,
                            spec.defuzzifier.method if spec.defuzzifier else "centroid",
-                           ops.implication, ops.aggregation, self._exact.get(name))
+                           ops.implication, ops.aggregation, self._exact.get(name), labels=self._labels)
 
     def explain(self, values: Mapping[str, float]) -> Explanation:
         """Every rule's firing strength and every output's aggregated set, for one point."""
@@ -264,7 +281,10 @@ class FuzzySystem:
             firings.append(RuleFiring(k, rule.text(), rule.origin, float(strengths[k]), outputs))
         results = {}
         for o in self.output_names:
-            value, fired, aggregated, activations = self._output(o, strengths, x, detail=True)
+            try:
+                value, fired, aggregated, activations = self._output(o, strengths, x, detail=True)
+            except NotFinite as exc:
+                raise self._not_finite(exc, x) from None
             results[o] = OutputResult(float(value), bool(fired), self._universe.get(o), aggregated, activations)
         return Explanation(self.name, readings, firings, results)
 
@@ -328,6 +348,10 @@ class FuzzySystem:
     def _in_range(self, i: _Input, a: np.ndarray, scalar: bool) -> np.ndarray:
         lo, hi = i.spec.range.min, i.spec.range.max
         if i.spec.circular is not None:
+            infinite = np.isinf(a)
+            if infinite.any():
+                raise EvaluationError(circular_infinity(self.source, i.name, float(a if scalar else a[_first(infinite)]),
+                                                        "" if scalar else f" at {_first(infinite)}"))
             return (a - lo) % i.spec.circular.period + lo
         if self.spec.on_out_of_range == "extrapolate":
             return a
@@ -390,6 +414,9 @@ class FuzzySystem:
         shape = w.shape[1:]
         consequents = [self.rules[k].consequents[name] for k in rules]
         c = np.stack([np.broadcast_to(np.asarray(e(x), dtype=float), shape) for e in consequents])  # type: ignore[operator]
+        flat_w, flat_c = w.reshape(len(rules), -1), c.reshape(len(rules), -1)
+        rule_of = np.array(rules, dtype=np.intp)[:, None]
+        c = finite_consequents(flat_c, flat_w, rule_of, self._labels, name).reshape(c.shape)
         total = w.sum(axis=0)
         fired = total > 0
         spec = self.spec.outputs[name]
@@ -401,6 +428,7 @@ class FuzzySystem:
                 value = np.where(fired, (w * c).sum(axis=0), np.nan)
             else:
                 value = (w * c).sum(axis=0) / total
+        check_outputs(np.reshape(value, -1), np.reshape(total, -1), name, flat_w, rule_of, self._labels)
         if spec.range is not None:
             value = np.clip(value, spec.range.min, spec.range.max)
         return value, fired
@@ -458,9 +486,13 @@ class FuzzySystem:
             else:
                 values[start:start + chunk] = method(y, aggregated)
             last_set = aggregated
+        if np.isnan(flat).any():
+            check_outputs(np.full(flat.shape[1], np.nan), flat.sum(axis=0), name, flat, np.array(rules)[:, None], self._labels)
+        empty = (flat.sum(axis=0) > 0) & np.isnan(values)
+        if empty.any():  # rules fired, but their set is empty on the grid: not "no rule fired"
+            raise empty_set_problem(name, int(np.nonzero(empty)[0][0]))
         values = values.reshape(shape)
-        # An empty aggregated set (NaN from the defuzzifier) counts as "no rule fired".
-        fired = (flat.sum(axis=0) > 0).reshape(shape) & ~np.isnan(values)
+        fired = (flat.sum(axis=0) > 0).reshape(shape)
         activations: dict[str, float] = {}
         if detail:
             for label in labels:
@@ -485,6 +517,10 @@ class FuzzySystem:
         if value.ndim == 0:
             self._held[name] = float(value)
         return value
+
+
+def circular_infinity(source: str, name: str, value: float, where: str = "") -> str:
+    return f"{source}: {name} = {value:g}{where}: a circular input needs a finite angle (infinity has no place on the circle)"
 
 
 def _ts_method(spec: OutputSpec) -> str:

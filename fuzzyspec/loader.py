@@ -6,6 +6,7 @@ Every problem is collected with its position and raised together as one
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -16,6 +17,8 @@ from .conditions import ConditionError, Proposition, parse_condition, split_hedg
 from .rules import Clause, Condition, Consequent, Rule, as_clauses
 from .source import Document, PathKey, parse_document, read_document
 from .spec import DONT_CARE, TAKAGI_SUGENO_METHODS, ConstantsOnly, RuleFile, TableSpec
+from .exact_centroid import elementary_intervals
+from .limits import MAX_EXACT_OVERLAP, MAX_MAMDANI_SAMPLES, MAX_RULES, shorten
 from .terms import looks_numeric
 from .validation import validate
 
@@ -66,18 +69,57 @@ class _Checker:
     def rules(self) -> list[Rule]:
         self._check_names()
         self._check_outputs()
+        self._check_spans()
         rules: list[Rule] = []
+        if len(self.spec.rules) > MAX_RULES:
+            self.fail(("rules", MAX_RULES), self._too_many_rules())
+            return rules
         for i, rule in enumerate(self.spec.rules):
             built = self._rule(("rules", i), rule.if_, rule.then, rule.weight, rule.name or f"rules[{i + 1}]")
             if built:
                 rules.append(built)
         for t, table in enumerate(self.spec.tables):
+            size = len(table.rows) * len(table.columns.terms)
+            if len(rules) + size > MAX_RULES:
+                self.fail(("tables", t), f"table '{table.name}' ({len(table.rows)} rows × {len(table.columns.terms)} columns) "
+                          f"brings the file past {self._too_many_rules()}")
+                return rules
             rules.extend(self._table(("tables", t), table))
+        self._check_mamdani_size(rules)
         if not rules and not self.problems:
             self.fail((), "the file has no rules (give 'rules' or 'tables')")
         self._check_every_output_used(rules)
         self._check_surfaces()
         return rules
+
+    @staticmethod
+    def _too_many_rules() -> str:
+        return f"{MAX_RULES:,} rules, the most a file may hold (docs/rule-files.md, Limits)"
+
+    def _check_spans(self) -> None:
+        """Every difference the membership arithmetic forms (x − a, b − a) stays a finite
+        double: a term's parameters and its variable's range span less than ~1.8e308."""
+        for section in ("inputs", "outputs"):
+            for name, variable in getattr(self.spec, section).items():
+                ends = [variable.range.min, variable.range.max] if variable.range is not None else []
+                for label, term in (variable.terms or {}).items():
+                    values = ends + list(term.parameters().values())
+                    if values and not math.isfinite(max(values) - min(values)):
+                        self.fail((section, name, "terms", label), f"term '{label}' ({shorten(term.text())}) and the range of "
+                                  f"'{name}' span more than a double can hold (max − min overflows)")
+
+    def _check_mamdani_size(self, rules: list[Rule]) -> None:
+        """A Mamdani output is sampled (rules or terms) × resolution times: bounded memory."""
+        if self.spec.type != "mamdani":
+            return
+        for name, out in self.spec.outputs.items():
+            resolution = out.defuzzifier.resolution if out.defuzzifier else 1001
+            count = max(len(out.terms or {}), sum(1 for r in rules if name in r.consequents))
+            if count * resolution > MAX_MAMDANI_SAMPLES:
+                where = ("outputs", name, "defuzzifier", "resolution") if out.defuzzifier else ("outputs", name)
+                self.fail(where, f"output '{name}': {count} rules or terms × resolution {resolution} is more than "
+                          f"{MAX_MAMDANI_SAMPLES:,} samples, the most an output may take (docs/rule-files.md, Limits); "
+                          "lower the resolution")
 
     def _check_surfaces(self) -> None:
         for k, surface in enumerate(self.spec.surfaces):
@@ -122,6 +164,8 @@ class _Checker:
                     self.fail(path + ("circular",), "a circular output is only supported for takagi_sugeno files", key=True)
                 if out.defuzzifier is not None and out.defuzzifier.exact:
                     self._check_exact_centroid(path, out)
+                if out.range is not None:
+                    self._check_universe(path, out)
             else:
                 for key in ("terms",):
                     if getattr(out, key) is not None:
@@ -144,15 +188,33 @@ class _Checker:
             self.fail(path + ("method",), f"'{method}' is for takagi_sugeno outputs; a Mamdani output is defuzzified by "
                       "centroid, bisector, mean_of_maximum, smallest_of_maximum or largest_of_maximum")
 
+    def _check_universe(self, path: PathKey, out: Any) -> None:
+        """The centroid's sums (Σ y·μ over the grid, or h·f·(2y₀ + y₁) exactly) stay finite."""
+        resolution = out.defuzzifier.resolution if out.defuzzifier else 1001
+        reach = max(abs(out.range.min), abs(out.range.max))
+        if not math.isfinite(3.0 * resolution * reach) or not math.isfinite(3.0 * reach * (out.range.max - out.range.min)):
+            self.fail(path + ("range",), f"range [{out.range.min:g}, {out.range.max:g}] is too wide to defuzzify in doubles "
+                      "(the centroid's sums would overflow); rescale the output")
+
     def _check_exact_centroid(self, path: PathKey, out: Any) -> None:
-        """The closed-form centroid needs straight-sided sets and max aggregation."""
+        """The closed-form centroid needs straight-sided sets and max aggregation, and few
+        overlapping terms (it sums over every subset of the terms active at a point)."""
         if self.spec.operators.aggregation != "max":
             self.fail(path + ("defuzzifier", "exact"), "the exact centroid needs 'aggregation: max' "
                       f"(this file aggregates with '{self.spec.operators.aggregation}'); remove 'exact' to integrate on the grid")
+        curved = False
         for label, term in (out.terms or {}).items():
             if term.breakpoints() is None:
+                curved = True
                 self.fail(path + ("terms", label), f"term '{label}' ({term.text()}) is not piecewise linear, so the "
                           "exact centroid (defuzzifier 'exact: true') cannot be used; remove 'exact' to integrate on the grid")
+        if curved or out.range is None or not out.terms:
+            return
+        overlap = max((len(iv.active) for iv in elementary_intervals(list(out.terms.values()), out.range.min, out.range.max)),
+                      default=0)
+        if overlap > MAX_EXACT_OVERLAP:
+            self.fail(path + ("defuzzifier", "exact"), f"{overlap} terms of '{path[-1]}' overlap at one point; the exact "
+                      f"centroid allows at most {MAX_EXACT_OVERLAP} (docs/rule-files.md, Limits); remove 'exact' to integrate on the grid")
 
     def _check_every_output_used(self, rules: list[Rule]) -> None:
         used = {name for rule in rules for name in rule.consequents}
@@ -206,12 +268,15 @@ class _Checker:
                 return None
             return value
         if isinstance(value, str) and looks_numeric(value):
-            self.fail(path, f"a number written as a string ({value!r}); write it without quotes")
+            if not math.isfinite(float(value)):
+                self.fail(path, f"{shorten(repr(value))} is not a finite number (a consequent must be one)")
+            else:
+                self.fail(path, f"a number written as a string ({value!r}); write it without quotes")
             return None
         try:
             return expressions.bind(expressions.parse(value), self.constants, self.variables)
         except expressions.ExpressionError as exc:
-            self.fail(path, f"in consequent {value!r}: {exc}")
+            self.fail(path, f"in consequent {shorten(repr(value))}: {exc}")
             return None
 
     def _rule(self, path: PathKey, antecedent: Mapping[str, Any] | str, then: Mapping[str, Any], weight: float, origin: str) -> Rule | None:

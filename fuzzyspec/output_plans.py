@@ -22,6 +22,8 @@ from .defuzzifiers import DEFUZZIFIERS
 from .exact_centroid import ExactCentroid
 from .grid_centroid import GridCentroid
 from .expression_kernels import compile_expression
+from .finite import (NotFinite, check_outputs, consequent_problem, empty_set_problem, finite_consequents,
+                     overflow_problem, strength_problem)
 
 if sys.version_info < (3, 12):
     _sequential_sum = sum  # left to right in doubles, like numpy's reduction over the rule axis
@@ -41,8 +43,12 @@ def _weighted_sum(w: np.ndarray, c: np.ndarray) -> np.ndarray:
 
 class TakagiSugenoPlan:
     def __init__(self, name: str, rows: list[int], consequents: list[BoundExpression], n_rules: int,
-                 circular_period: float | None, clip: tuple[float, float] | None, *, weighted_sum: bool = False):
+                 circular_period: float | None, clip: tuple[float, float] | None, *, weighted_sum: bool = False,
+                 labels: Sequence[str] | None = None):
         self.name = name
+        # By rule index: how an error names the rule (fuzzyspec.finite).
+        self.labels = list(labels) if labels is not None else [f"rule {k + 1}" for k in range(n_rules)]
+        self.rule_of = np.array(rows, dtype=np.intp)[:, None]
         # Σ w·z without dividing by Σ w (fuzzylite's WeightedSum, MATLAB's wtsum).
         self.weighted_sum = weighted_sum
         self.rows = rows
@@ -85,11 +91,15 @@ class TakagiSugenoPlan:
         c = self.constants if self.dense_is(rules) else list(map(self.constant_of.__getitem__, rules))
         if self.expressions:
             c = list(c)
-            self._fill_expressions(rules, c, env, lambda v: v)
+            self._fill_expressions(rules, strengths, c, env, lambda v: v)
         total = _sequential_sum(strengths)
         if not total > 0.0:
+            if total != total:
+                raise self._nan_strength(rules, strengths)
             return math.nan
         value = _sequential_sum(map(mul, strengths, c))
+        if value - value != 0.0:  # inf or NaN: the consequents are finite, so the sum overflowed
+            raise overflow_problem(self.name)
         if not self.weighted_sum:
             value /= total
         if self.clip is not None:
@@ -101,25 +111,42 @@ class TakagiSugenoPlan:
         """Whether ``rules`` (a subset of this output's, ascending) are all of them."""
         return len(rules) == len(self.rows_list)
 
-    def _fill_expressions(self, rules: Sequence[int], c: list, env, transform) -> None:
-        """Replace the entries of expression consequents by their values (each once)."""
+    def _fill_expressions(self, rules: Sequence[int], strengths: Sequence[float], c: list, env, transform) -> None:
+        """Replace the entries of expression consequents by their values (each once). A value
+        that is not finite is an error where its rule fires and contributes nothing where it
+        does not (the 0 put in its place adds an exact zero, as the batch path's)."""
         done: dict[int, float] = {}
+        raw: dict[int, float] = {}
         for n, k in enumerate(rules):
             e = self.expression_of[k]
             if e >= 0:
                 if e not in done:
-                    done[e] = transform(self.kernels[e](env))  # type: ignore[arg-type]
-                c[n] = done[e]
+                    raw[e] = v = self.kernels[e](env)  # type: ignore[arg-type]
+                    try:
+                        done[e] = transform(v) if v - v == 0.0 else math.nan
+                    except ValueError:  # math.sin of an angle that overflowed (numpy's gives NaN)
+                        done[e] = math.nan
+                if done[e] != done[e]:
+                    if strengths[n] != 0.0:
+                        raise consequent_problem(self.labels[k], self.name, raw[e])
+                    c[n] = transform(0.0)
+                else:
+                    c[n] = done[e]
+
+    def _nan_strength(self, rules: Sequence[int], strengths: Sequence[float]) -> NotFinite:
+        return strength_problem(next(self.labels[k] for k, w in zip(rules, strengths) if w != w))
 
     def _point_circular(self, rules: Sequence[int], strengths: Sequence[float], env) -> float:
         turn = self.turn
         sin = list(map(self.sin_of.__getitem__, rules))
         cos = list(map(self.cos_of.__getitem__, rules))
         if self.expressions:
-            self._fill_expressions(rules, sin, env, lambda v: math.sin(v * turn))
-            self._fill_expressions(rules, cos, env, lambda v: math.cos(v * turn))
+            self._fill_expressions(rules, strengths, sin, env, lambda v: math.sin(v * turn))
+            self._fill_expressions(rules, strengths, cos, env, lambda v: math.cos(v * turn))
         total = _sequential_sum(strengths)
         if not total > 0.0:
+            if total != total:
+                raise self._nan_strength(rules, strengths)
             return math.nan
         ys = _sequential_sum(map(mul, strengths, sin))
         xs = _sequential_sum(map(mul, strengths, cos))
@@ -132,19 +159,23 @@ class TakagiSugenoPlan:
         total = w.sum(axis=0)
         with np.errstate(invalid="ignore", divide="ignore"):
             if self.turn is not None:
-                angles = self._consequents(np.array(self.constants)[:, None], env, w.shape[1]) * self.turn
+                consequents = self._consequents(np.array(self.constants)[:, None], env, w.shape[1], w)
+                angles = consequents * self.turn
                 sin = np.array(self.sin)[:, None] if not self.expressions else np.sin(angles)
                 cos = np.array(self.cos)[:, None] if not self.expressions else np.cos(angles)
                 value = np.arctan2(_weighted_sum(w, sin), _weighted_sum(w, cos))
                 value /= self.turn
             else:
-                value = _weighted_sum(w, self._consequents(self.column, env, w.shape[1]))
+                value = _weighted_sum(w, self._consequents(self.column, env, w.shape[1], w))
                 if not self.weighted_sum:
                     value /= total
-        return self.finish(value, total)
+        return self.finish(value, total, w, self.rule_of)
 
-    def finish(self, value: np.ndarray, total: np.ndarray) -> np.ndarray:
-        """NaN where no rule fired (Σ w = 0), then the output range's clip; in place."""
+    def finish(self, value: np.ndarray, total: np.ndarray, w: np.ndarray, rule_of: np.ndarray) -> np.ndarray:
+        """NaN where no rule fired (Σ w = 0), then the output range's clip; in place. A NaN
+        strength or a value that is not finite where rules fired is :class:`NotFinite`."""
+        if not np.isfinite(value).all():
+            check_outputs(value, total, self.name, w, rule_of, self.labels)
         fired = total > 0.0
         if not fired.all():
             value[~fired] = np.nan
@@ -153,21 +184,22 @@ class TakagiSugenoPlan:
             np.minimum(value, self.clip[1], out=value)
         return value
 
-    def _consequents(self, column: np.ndarray, env: Mapping[str, np.ndarray], n: int) -> np.ndarray:
+    def _consequents(self, column: np.ndarray, env: Mapping[str, np.ndarray], n: int, w: np.ndarray) -> np.ndarray:
         if not self.expressions:
             return column
         c = np.repeat(column, n, axis=1)
         results = [tree(env) for tree in self.trees]
         for j, e in self.expressions:
             c[j] = results[e]
-        return c
+        return finite_consequents(c, w, self.rule_of, self.labels, self.name)
 
 
 class MamdaniPlan:
     def __init__(self, name: str, rows: list[int], term_of_rule: list[int], n_terms: int,
                  universe: np.ndarray, term_mu: np.ndarray, method: str, implication: str,
-                 aggregation: str, exact: ExactCentroid | None):
+                 aggregation: str, exact: ExactCentroid | None, labels: Sequence[str] | None = None):
         self.name = name
+        self.labels = list(labels) if labels is not None else [f"rule {k + 1}" for k in range(max(rows, default=-1) + 1)]
         self.rows = rows
         self.term_of_rule = term_of_rule
         self.pairs = list(zip(rows, term_of_rule))
@@ -192,6 +224,9 @@ class MamdaniPlan:
 
     def point(self, rules: Sequence[int], strengths: Sequence[float], env: Mapping[str, float] | None) -> float:
         """``rules``: this output's rules that can fire, ascending; ``strengths`` theirs."""
+        total = sum(strengths)
+        if total != total:
+            raise strength_problem(next(self.labels[k] for k, w in zip(rules, strengths) if w != w))
         if not self.aggregation_max:
             alpha = np.zeros(len(self.rows))
             for k, w in zip(rules, strengths):
@@ -199,7 +234,7 @@ class MamdaniPlan:
             sets = np.minimum(alpha[:, None], self.rule_mu) if self.implication_min else alpha[:, None] * self.rule_mu
             if not alpha.sum() > 0.0:
                 return math.nan
-            return float(self.defuzzify(self.universe, self._combine(sets)))
+            return self._defuzzified(float(self.defuzzify(self.universe, self._combine(sets))))
         levels = [0.0] * self.n_terms
         for t, w in zip(map(self.term_of.__getitem__, rules), strengths):
             if w > levels[t]:
@@ -207,12 +242,18 @@ class MamdaniPlan:
         if not max(levels) > 0.0:
             return math.nan
         if self.exact is not None:
-            return self.exact.scalar(levels)
+            return self._defuzzified(self.exact.scalar(levels))
         if self.grid is not None:
-            return self.grid.scalar(levels)
+            return self._defuzzified(self.grid.scalar(levels))
         alpha = np.array(levels)[:, None]
         sets = np.minimum(alpha, self.term_mu) if self.implication_min else alpha * self.term_mu
-        return float(self.defuzzify(self.universe, sets.max(axis=0)))
+        return self._defuzzified(float(self.defuzzify(self.universe, sets.max(axis=0))))
+
+    def _defuzzified(self, value: float, column: int | None = None) -> float:
+        """``value`` where rules fired: NaN there means the set they leave is empty on the grid."""
+        if value - value != 0.0:
+            raise empty_set_problem(self.name, column)
+        return value
 
     def levels(self, strengths: np.ndarray) -> np.ndarray:
         """(n_terms, B): the strongest firing of the rules that conclude each term."""
@@ -223,15 +264,22 @@ class MamdaniPlan:
         return alpha
 
     def batch(self, strengths: np.ndarray, env: Mapping[str, np.ndarray]) -> np.ndarray:
+        mine = strengths[self.rows]
+        if np.isnan(mine).any():
+            row, column = (int(i[0]) for i in np.nonzero(np.isnan(mine)))
+            raise strength_problem(self.labels[self.rows[row]], column)
         if not self.aggregation_max:
-            alpha = strengths[self.rows]
-            values = self._gridded_sum(alpha)
-            values[~(alpha.sum(axis=0) > 0.0)] = np.nan
+            values = self._gridded_sum(mine)
+            fired = mine.sum(axis=0) > 0.0
+            self._check_fired(values, fired)
+            values[~fired] = np.nan
             return values
         return self.batch_levels(self.levels(strengths))
 
     def batch_levels(self, alpha: np.ndarray) -> np.ndarray:
         """Max aggregation from the terms' levels (n_terms, B), NaN where none is above 0."""
+        if np.isnan(alpha).any():  # (the sparse path's levels: the dense path checked its strengths)
+            raise strength_problem(f"a rule concluding '{self.name}'", int(np.nonzero(np.isnan(alpha))[1][0]))
         fired = alpha.max(axis=0) > 0.0
         if self.exact is not None:
             values = self.exact.batch(alpha)
@@ -239,8 +287,14 @@ class MamdaniPlan:
             values = self.grid.batch(alpha)
         else:
             values = self._gridded_max(alpha)
+        self._check_fired(values, fired)
         values[~fired] = np.nan
         return values
+
+    def _check_fired(self, values: np.ndarray, fired: np.ndarray) -> None:
+        bad = fired & ~np.isfinite(values)
+        if bad.any():
+            raise empty_set_problem(self.name, int(np.nonzero(bad)[0][0]))
 
     def _gridded_max(self, alpha: np.ndarray) -> np.ndarray:
         aggregated = np.zeros((alpha.shape[1], self.universe.size))

@@ -18,12 +18,19 @@ from operator import mul
 from typing import TYPE_CHECKING, Callable, Mapping
 
 from .errors import EvaluationError
+from .finite import NotFinite
 from .membership_kernels import input_reader, scalar_kernel, wrapped_scalar_kernel
 from .norms import S_NORMS, T_NORMS, hedged
 from .rule_tables import RuleTables
 
 if TYPE_CHECKING:  # pragma: no cover
     from .inference import FuzzySystem
+
+
+def circular_infinity(source: str, name: str, value: float) -> str:
+    from .inference import circular_infinity as message  # (inference imports this module)
+
+    return message(source, name, value)
 
 SPARSE_FROM_RULES = 32
 
@@ -80,6 +87,12 @@ class ScalarPath:
     # -- evaluate ----------------------------------------------------------------------
     def __call__(self, values: Mapping[str, float]) -> dict[str, float]:
         xs = self._read(values)
+        try:
+            return self._evaluate(xs)
+        except NotFinite as exc:
+            raise self.fis._not_finite(exc, dict(zip(self.expected, xs))) from None
+
+    def _evaluate(self, xs: list[float]) -> dict[str, float]:
         m, fired = self._memberships(xs)
         rules = _bits(fired) if self.sparse else self.every_rule
         strengths = self.strengths(m, rules)
@@ -124,6 +137,8 @@ class ScalarPath:
         for position, lo, hi, period, read, single, free, masks in self.readers:
             v = xs[position]
             if period is not None:
+                if v - v != 0.0:
+                    raise EvaluationError(circular_infinity(self.fis.source, self.expected[position], v))
                 v = (v - lo) % period + lo
                 xs[position] = v
             elif (v < lo or v > hi) and not self.extrapolate:

@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
 
+from .finite import NotFinite, finite_consequents
 from .membership_kernels import _segments, array_kernel, wrapped_array_kernel
 from .norms import S_NORM_ARRAYS, T_NORM_ARRAYS, hedged_array
 from .output_plans import MamdaniPlan, TakagiSugenoPlan
@@ -170,7 +171,10 @@ class SparsePath:
             part = {k: v[start:start + _CHUNK] for k, v in flat.items()}
             rules, strengths = self.strengths(part)
             for plan, columns in self.outputs:
-                out[plan.name][start:start + _CHUNK] = _output(plan, columns, rules, strengths, part)
+                try:
+                    out[plan.name][start:start + _CHUNK] = _output(plan, columns, rules, strengths, part)
+                except NotFinite as exc:
+                    raise exc.shifted(start) from None
         return {k: v.reshape(shape) for k, v in out.items()}
 
     def strengths(self, part: Mapping[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
@@ -250,19 +254,25 @@ def _output(plan, columns: _RuleColumns, rules: np.ndarray, w: np.ndarray, env: 
         if plan.turn is not None:
             sin, cos = columns.sin[rules], columns.cos[rules]
             if expression is not None:
-                angles = [np.asarray(v, dtype=float) * plan.turn for v in values]
-                sin = _fill(sin, expression, [np.sin(a) for a in angles])
-                cos = _fill(cos, expression, [np.cos(a) for a in angles])
+                angles = _finite_fill(plan, columns.constant[rules], expression, values, w, rules) * plan.turn
+                mine = expression >= 0
+                sin = np.where(mine, np.sin(angles), sin)
+                cos = np.where(mine, np.cos(angles), cos)
             value = np.arctan2(_sum(w * sin), _sum(w * cos))
             value /= plan.turn
         else:
             c = columns.constant[rules]
             if expression is not None:
-                c = _fill(c, expression, values)
+                c = _finite_fill(plan, c, expression, values, w, rules)
             value = _sum(w * c)
             if not plan.weighted_sum:
                 value /= total
-    return plan.finish(value, total)
+    return plan.finish(value, total, w, rules)
+
+
+def _finite_fill(plan, c: np.ndarray, expression: np.ndarray, values: list, w: np.ndarray, rules: np.ndarray) -> np.ndarray:
+    """The candidates' consequents, each finite where its rule fires (fuzzyspec.finite)."""
+    return finite_consequents(_fill(c, expression, values), w, rules, plan.labels, plan.name)
 
 
 def _fill(c: np.ndarray, expression: np.ndarray, values: list) -> np.ndarray:

@@ -14,6 +14,7 @@ from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from .limits import MAX_TERMS
 from .term_catalog import AnyTerm
 from .validation import HEDGED_LABEL, IDENTIFIER
 
@@ -47,6 +48,8 @@ class Range(Strict):
     def _ordered(self) -> "Range":
         if not self.min < self.max:
             raise ValueError(f"range needs min < max, got min={self.min}, max={self.max}")
+        if not math.isfinite(self.max - self.min):
+            raise ValueError(f"range [{self.min:g}, {self.max:g}] is wider than a double can hold (max − min overflows)")
         return self
 
     def clip(self, value: float) -> float:
@@ -57,6 +60,12 @@ class Circular(Strict):
     """The variable wraps with this period (360 for degrees)."""
 
     period: float = Field(gt=0)
+
+    @model_validator(mode="after")
+    def _turn_is_finite(self) -> "Circular":
+        if not math.isfinite(2.0 * math.pi / self.period):
+            raise ValueError(f"period {self.period:g} is too small to turn into an angle (2π / period overflows)")
+        return self
 
 
 class ConstantSpec(Strict):
@@ -123,7 +132,7 @@ class InputSpec(Strict):
     unit: str | None = None
     range: Range
     circular: Circular | None = None
-    terms: dict[Identifier, AnyTerm] = Field(min_length=1)
+    terms: dict[Identifier, AnyTerm] = Field(min_length=1, max_length=MAX_TERMS)
 
     @model_validator(mode="after")
     def _period_matches_range(self) -> "InputSpec":
@@ -153,7 +162,7 @@ class OutputSpec(Strict):
     range: Range | None = None
     circular: Circular | None = None
     on_no_rule_fired: NoRuleFired | None = None
-    terms: dict[Identifier, AnyTerm] | None = None
+    terms: dict[Identifier, AnyTerm] | None = Field(default=None, max_length=MAX_TERMS)
     defuzzifier: Defuzzifier | None = None
 
 

@@ -20,7 +20,8 @@ from typing import Any, Callable, Sequence
 import yaml
 
 from fuzzyspec.errors import Location, Problem, SpecError, did_you_mean
-from fuzzyspec.source import Document, read_document
+from fuzzyspec.limits import shorten
+from fuzzyspec.source import Document, check_limits, read_document
 
 # (path parts, the node now at that path or None) → the parts to set; see apply_overrides.
 Redirect = Callable[[list[Any], Any], list[Any]]
@@ -35,6 +36,7 @@ def parse_override(text: str, shown: str | None = None) -> tuple[list[str], Any]
     parts = path_text.strip().split(".")
     if not path_text.strip() or any(not p for p in parts):
         raise SpecError.at(where, f"'{path_text}' is not a dotted path such as robot.start.x")
+    check_limits(value_text, f"--set {shorten(shown or text)}")  # the file limits (nesting, aliases, tags), before PyYAML recurses
     try:
         value = yaml.safe_load(value_text) if value_text.strip() else None
     except yaml.YAMLError:
