@@ -298,7 +298,7 @@ class _Checker:
         try:
             tree = parse_condition(text)
         except ConditionError as exc:
-            self.fail_in_text(path, text, exc.offset, f"in condition {text!r}: {exc.message} (at character {exc.offset + 1})")
+            self.fail_in_text(path, text, exc.offset, f"in condition {shorten(repr(text))}: {exc.message} (at character {exc.offset + 1})")
             return None
         before = len(self.problems)
         built = self._condition_tree(path, text, tree)
@@ -307,7 +307,7 @@ class _Checker:
     def _condition_tree(self, path: PathKey, text: str, tree: Any) -> Condition | Clause:
         if not isinstance(tree, Proposition):
             return Condition(tree[0], tuple(self._condition_tree(path, text, part) for part in tree[1]))
-        where = f"in condition {text!r}"
+        where = f"in condition {shorten(repr(text))}"
         if tree.variable not in self.spec.inputs:
             kind = "a signal (a crisp value for consequents), not a fuzzified input" if tree.variable in self.spec.signals \
                 else f"not an input{did_you_mean(tree.variable, self.spec.inputs)}"

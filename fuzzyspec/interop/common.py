@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import re
+import struct
 from dataclasses import dataclass, field
 from typing import Any, Iterable
 
@@ -102,6 +103,70 @@ def exportable_term(term: Term, target: str = "FLL") -> Term | None:
 SCALE_PARAMETERS = frozenset({"sigma", "level", "exponent", "slope", "width", "rising", "falling", "left_sigma", "right_sigma"})
 
 
+# Which float a corner of a wrapped piece must sit on (see wrapped_piece): "below" — the
+# last x whose shifted reading is at most the corner (a zone of 0 to its left, a plateau of
+# 1 ending there, a peak); "above" — the first x whose reading is at least the corner.
+_CORNER_SIDES: dict[str, tuple[str, ...]] = {
+    "triangle": ("below", "below", "above"),
+    "trapezoid": ("below", "above", "below", "above"),
+    "left_shoulder": ("below", "above"),
+    "right_shoulder": ("below", "above"),
+}
+
+
+def wrapped_piece(term: Term, offset: float, lo: float, period: float) -> Term:
+    """``term`` moved by ``offset`` (± one period), its corners placed where the engine's
+    reading of an input x has them: the engine wraps x into [lo, lo + period) as
+    (x − lo) mod period + lo (which can move an x already inside by a unit in the last
+    place) and reads the piece at that value − offset. A corner goes on the float x at which
+    that reading crosses it — fl(corner + offset) or a few units away — so at every input
+    the exported piece is 0 or 1 exactly where the engine's is."""
+    sides = _CORNER_SIDES.get(term.shape)
+    if sides is None:
+        return shifted(term, offset)
+
+    def reading(x: float) -> float:
+        return ((x - lo) % period + lo) - offset
+
+    hi = lo + period  # (outside [lo, hi) no input is read, and the reading is not monotone)
+    moved = {name: engine_corner(value, value + offset, reading, side) if lo <= value + offset <= hi else value + offset
+             for (name, value), side in zip(term.parameters().items(), sides)}
+    return term.model_copy(update=moved)
+
+
+def engine_corner(corner: float, guess: float, reading, side: str) -> float:
+    """The last float x near ``guess`` with reading(x) ≤ ``corner`` ("below"), or the first
+    with reading(x) ≥ ``corner`` ("above"); ``reading`` is monotone. By bisection over the
+    floats themselves: many x can share one reading when |x| ≪ the period."""
+    reach = 8.0 * math.ulp(max(abs(corner), abs(guess), abs(corner - guess)))
+    low, high = _ordered(guess - reach), _ordered(guess + reach)
+    if side == "below":   # largest x with reading(x) <= corner
+        while low < high:
+            middle = (low + high + 1) // 2
+            if reading(_float(middle)) <= corner:
+                low = middle
+            else:
+                high = middle - 1
+        return _float(low)
+    while low < high:     # smallest x with reading(x) >= corner
+        middle = (low + high) // 2
+        if reading(_float(middle)) >= corner:
+            high = middle
+        else:
+            low = middle + 1
+    return _float(low)
+
+
+def _ordered(x: float) -> int:
+    """A float's place among all floats, as an integer (monotone in x)."""
+    bits = struct.unpack("<q", struct.pack("<d", x))[0]
+    return bits if bits >= 0 else -(bits & 0x7FFFFFFFFFFFFFFF)
+
+
+def _float(n: int) -> float:
+    return struct.unpack("<d", struct.pack("<q", n if n >= 0 else (-n) | -0x8000000000000000))[0]
+
+
 def shifted(term: Term, offset: float) -> Term:
     """The same shape moved by ``offset`` along x."""
     if isinstance(term, Points):
@@ -177,7 +242,7 @@ def _split_wrapping_terms(exported: ExportInput) -> None:
         names = [label]
         for k, offset in enumerate(offsets):
             piece = fresh_name(f"{label}{WRAP_SUFFIX}{k + 1 if len(offsets) > 1 else ''}", exported.terms)
-            exported.terms[piece] = shifted(term, offset)
+            exported.terms[piece] = wrapped_piece(term, offset, lo, period)
             names.append(piece)
         exported.pieces[label] = tuple(names)
 
@@ -349,8 +414,10 @@ def _is_shift(piece: dict[str, Any], term: dict[str, Any], period: float) -> boo
         xs = [(float(a["x"]) - float(b["x"]), a["mu"] == b["mu"]) for a, b in zip(term["points"], piece["points"])]
         offsets = {d for d, same in xs} if all(same for _, same in xs) and len(xs) == len(piece["points"]) else set()
         return len(offsets) == 1 and math.isclose(abs(offsets.pop()), period)
-    offsets = {float(term[k]) - float(piece[k]) for k in term if k != "shape" and k not in SCALE_PARAMETERS}
-    return len(offsets) == 1 and math.isclose(abs(offsets.pop()), period)
+    # (the export places each corner where the engine's wrapped reading has it, a few units
+    # in the last place from corner ± period: wrapped_piece)
+    offsets = [float(term[k]) - float(piece[k]) for k in term if k != "shape" and k not in SCALE_PARAMETERS]
+    return bool(offsets) and all(math.isclose(o, offsets[0]) for o in offsets) and math.isclose(abs(offsets[0]), period)
 
 
 def constant_label(fis: FuzzySystem, value: float) -> str:
