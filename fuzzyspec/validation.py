@@ -103,6 +103,9 @@ def _message(error: dict[str, Any], path: tuple, model: type[BaseModel], base: t
         return f"unknown {ctx.get('discriminator', 'tag').strip(chr(39))} '{tag}'{did_you_mean(str(tag), [t.strip(chr(39) + ' ') for t in expected.split(',')])}; expected {expected}"
     if kind == "union_tag_not_found":
         return f"missing required key {error.get('ctx', {}).get('discriminator', '')}"
+    if kind == "too_long":
+        most = error.get("ctx", {}).get("max_length")
+        return f"{field}: more than {most} entries, the most allowed (docs/rule-files.md, Limits)"
     given = error.get("input")
     if kind in ("float_type", "int_type") and isinstance(given, str) and _reads_as_number(given):
         return f"{field}: a number written as a string ({given!r}); write it without quotes"

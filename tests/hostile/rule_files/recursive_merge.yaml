@@ -1,0 +1,4 @@
+schema_version: 1
+defaults: &d
+  unit: m
+  <<: *d
