@@ -101,3 +101,118 @@ def test_hostile_rule_file_is_refused_with_its_place(case, tmp_path):
     assert re.search(place, done.stderr), done.stderr
     assert len(done.stderr) < 2000, "a refusal is a line or two, not the hostile text quoted back"
     assert _snapshot(work) == before and _snapshot(CORPUS) == corpus_before
+
+
+# -- the numeric bugs of issue 11, one test each (each failed before the fix) -------------
+import numpy as np  # noqa: E402
+
+import fuzzyspec  # noqa: E402
+from fuzzyspec import EvaluationError, SpecError  # noqa: E402
+
+MAMDANI = """schema_version: 1
+name: m
+type: mamdani
+on_no_rule_fired: {{action: default, value: 0}}
+inputs:
+  x: {{range: {{min: 0, max: 1}}, terms: {{always: {{shape: constant, level: {level}}}}}}}
+outputs:
+  y:
+    range: {{min: -10, max: 10}}
+    defuzzifier: {{method: {method}{exact}}}
+    terms: {{t: {term}}}
+rules:
+  - {{if: {{x: always}}, then: {{y: t}}}}
+"""
+
+
+@pytest.mark.parametrize("method, expected", [("mean_of_maximum", 4.0), ("smallest_of_maximum", 2.02), ("largest_of_maximum", 5.98)])
+def test_maximum_of_a_set_fired_at_1e_15_is_its_plateau_not_the_range(method, expected):
+    # min(1e-15, triangle(2, 4, 6)) is 1e-15 on (2, 6): on the 1001-point grid of [-10, 10]
+    # the maximum runs from 2.02 to 5.98 (μ(2) = 0), whatever the level.
+    fis = fuzzyspec.loads(MAMDANI.format(level="1.0e-15", method=method, exact="", term="{shape: triangle, a: 2, b: 4, c: 6}"))
+    assert fis.evaluate({"x": 0.5})["y"] == pytest.approx(expected, abs=1e-9)
+    assert fis.evaluate({"x": np.array([0.5])})["y"][0] == pytest.approx(expected, abs=1e-9)
+
+
+@pytest.mark.parametrize("at", [0.0, 3.0])
+def test_exact_centroid_of_a_zero_width_term_is_where_the_grid_puts_it(at):
+    term = f"{{shape: triangle, a: {at}, b: {at}, c: {at}}}"
+    exact = fuzzyspec.loads(MAMDANI.format(level=1, method="centroid", exact=", exact: true", term=term))
+    grid = fuzzyspec.loads(MAMDANI.format(level=1, method="centroid", exact="", term=term))
+    assert grid.evaluate({"x": 0.5})["y"] == at          # the spike is a grid point
+    assert exact.evaluate({"x": 0.5})["y"] == at         # not the no-rule-fired default (0 at 3.0)
+    assert exact.evaluate({"x": np.array([0.5, 0.2])})["y"].tolist() == [at, at]
+
+
+TS = """schema_version: 1
+name: t
+type: takagi_sugeno
+on_no_rule_fired: {{action: default, value: 0}}
+inputs:
+  x: {{range: {{min: -1, max: 1}}, terms: {{neg: {{shape: triangle, a: -2, b: -1, c: 0}}, pos: {{shape: triangle, a: 0, b: 1, c: 2}}}}}}
+  p: {{range: {{min: -1, max: 1}}, terms: {{all: {{shape: constant, level: 1}}}}}}
+outputs:
+  y: {{}}
+rules:
+  - {{if: {{x: neg, p: all}}, then: {{y: -5}}}}
+  - {{if: {{x: pos, p: all}}, then: {{y: {second}}}}}
+"""
+
+
+def test_a_rule_that_does_not_fire_contributes_nothing_even_where_its_consequent_is_not_finite():
+    fis = fuzzyspec.loads(TS.format(second="'wrap(x, p)'"))   # p = 0: NaN, but rule 2 has strength 0 at x = -1
+    assert fis.evaluate({"x": -1.0, "p": 0.0}) == {"y": -5.0}
+    assert fis.evaluate({"x": np.array([-1.0]), "p": np.array([0.0])})["y"].tolist() == [-5.0]
+    assert fis.explain({"x": -1.0, "p": 0.0}).outputs["y"].value == -5.0
+
+
+@pytest.mark.parametrize("route", ["scalar", "batch", "reference", "explain"])
+def test_a_rule_that_fires_with_a_nan_consequent_is_an_error_naming_it(route):
+    fis = fuzzyspec.loads(TS.format(second="'wrap(x, p)'"), "t.yaml")
+    point = {"x": 0.5, "p": 0.0}
+    call = {"scalar": lambda: fis.evaluate(point), "batch": lambda: fis.evaluate({k: np.array([v]) for k, v in point.items()}),
+            "reference": lambda: fis.evaluate_reference(point), "explain": lambda: fis.explain(point)}[route]
+    with pytest.raises(EvaluationError, match=r"rule rules\[2\] \(t\.yaml:12:5\) fires and gives 'y' = nan"):
+        call()
+
+
+def test_an_infinite_circular_input_is_an_error_not_the_default():
+    fis = fuzzyspec.loads(TS.format(second="5").replace("x: {range: {min: -1, max: 1}, terms", "x: {range: {min: -1, max: 1}, circular: {period: 2}, terms"))
+    for value in (float("inf"), np.array([0.0, -float("inf")])):
+        with pytest.raises(EvaluationError, match="a circular input needs a finite angle"):
+            fis.evaluate({"x": value, "p": 0.0 if np.ndim(value) == 0 else np.zeros(2)})
+
+
+def test_a_set_value_nested_100000_deep_is_refused_with_its_place():
+    from fuzzy_diag.scenarios.overrides import parse_override
+
+    with pytest.raises(SpecError, match=r"--set a\.b=\[\[.*:1:\d+: "):
+        parse_override("a.b=" + "[" * 100_000 + "]" * 100_000)
+
+
+def test_an_alias_bomb_is_refused_before_it_expands():
+    import time
+
+    text = (CORPUS / "alias_bomb.yaml").read_text(encoding="utf-8")
+    start = time.process_time()
+    with pytest.raises(SpecError, match="more than 200,000 values"):
+        fuzzyspec.parse_document(text, "bomb.yaml")
+    assert time.process_time() - start < 5.0  # a bound on a hang (it takes milliseconds), not a speed test
+
+
+def test_fll_wrapped_corners_are_where_the_engine_reads_them():
+    """The corner of a wrapped piece is the float at which the engine's wrapped reading
+    crosses the corner (fl(c − period) is off by a unit in the last place here)."""
+    from fuzzyspec.interop.common import wrapped_piece
+    from fuzzyspec.terms import Triangle
+
+    lo, period = -50.0, 100.0
+    term = Triangle(a=-76.2325665674976, b=-71.68619606427944, c=-53.25447247306755)
+    piece = wrapped_piece(term, period, lo, period)
+
+    def reading(x: float) -> float:     # the engine: wrap into [lo, lo + period), then read at x − period
+        return ((x - lo) % period + lo) - period
+
+    c = piece.c
+    assert reading(c) >= term.c > reading(np.nextafter(c, -np.inf))
+    assert c != term.c + period   # the plain shift would put it one unit in the last place off
