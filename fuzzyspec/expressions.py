@@ -280,7 +280,8 @@ class BoundExpression:
     def __call__(self, env: Mapping[str, Value]) -> Value:
         if self.constant_value is not None:
             return self.constant_value
-        return _evaluate(self.node, env)
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # inf and NaN are reported by fuzzyspec.finite
+            return _evaluate(self.node, env)
 
     def text(self) -> str:
         return self.node.text()

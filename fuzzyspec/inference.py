@@ -218,7 +218,8 @@ class FuzzySystem:
             return self._scalar_path(values)
         x, _ = self._read(values)
         try:
-            out = self._batch_path(x)
+            with np.errstate(over="ignore", under="ignore"):  # a far tail overflows to the membership it tends to
+                out = self._batch_path(x)
         except NotFinite as exc:
             raise self._not_finite(exc, x) from None
         return {o: self._no_rule_fired(o, v, ~np.isnan(v), x) for o, v in out.items()}
@@ -238,9 +239,10 @@ class FuzzySystem:
         Slow; kept as the yardstick for the fast paths (tests) and for :meth:`explain`.
         """
         x, scalar = self._read(values)
-        strengths = self._strengths(x)
         try:
-            out = {o: self._output(o, strengths, x)[0] for o in self.output_names}
+            with np.errstate(over="ignore", under="ignore"):
+                strengths = self._strengths(x)
+                out = {o: self._output(o, strengths, x)[0] for o in self.output_names}
         except NotFinite as exc:
             raise self._not_finite(exc, x) from None
         if scalar:
@@ -267,7 +269,8 @@ class FuzzySystem:
         x, scalar = self._read(values)
         if not scalar:
             raise EvaluationError("explain() takes one point (scalars), not arrays")
-        strengths = self._strengths(x)
+        with np.errstate(over="ignore", under="ignore"):
+            strengths = self._strengths(x)
         readings = {}
         for i in self._inputs:
             raw = float(np.asarray(values[i.name], dtype=float))

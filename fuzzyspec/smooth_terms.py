@@ -31,6 +31,10 @@ def _sigmoid1(x: float, slope: float, center: float) -> float:
     return 0.0 if z > 709.0 else 1.0 / (1.0 + math.exp(z))
 
 
+def _gaussian1(z: float) -> float:
+    return math.exp(-0.5 * (z * z))  # z * z: inf past 1e154, where ** raises OverflowError
+
+
 def _positive(**values: float) -> None:
     for name, value in values.items():
         if not value > 0:
@@ -311,8 +315,8 @@ class TwoSidedGaussian(Term):
         return left * right
 
     def mu(self, x: float) -> float:
-        left = math.exp(-0.5 * ((x - self.left_mean) / self.left_sigma) ** 2) if x < self.left_mean else 1.0
-        right = math.exp(-0.5 * ((x - self.right_mean) / self.right_sigma) ** 2) if x > self.right_mean else 1.0
+        left = _gaussian1((x - self.left_mean) / self.left_sigma) if x < self.left_mean else 1.0
+        right = _gaussian1((x - self.right_mean) / self.right_sigma) if x > self.right_mean else 1.0
         return left * right
 
     def peak(self) -> float:

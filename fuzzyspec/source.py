@@ -34,7 +34,8 @@ _BaseLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 class _Loader(_BaseLoader):  # type: ignore[misc, valid-type]
-    """SafeLoader with YAML 1.2 booleans: only true/false are booleans.
+    """SafeLoader with YAML 1.2 booleans and exponents: only true/false are booleans, and
+    ``1e-3`` is a number.
 
     Under YAML 1.1 rules ``on``, ``off``, ``yes``, ``no`` are booleans, so a term named
     ``on`` or a label ``no`` would silently become True/False.
@@ -49,6 +50,13 @@ _Loader.add_implicit_resolver(
     "tag:yaml.org,2002:bool",
     re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
     list("tTfF"),
+)
+# YAML 1.2 also reads 1e5, 2.5e-3 and 1E+9 as numbers (YAML 1.1 wants a dot and a signed
+# exponent), so an author's 1e-3 is the number it looks like, not text to be refused.
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
 )
 
 

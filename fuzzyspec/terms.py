@@ -263,7 +263,8 @@ class Gaussian(Term):
         return np.exp(-0.5 * ((x - self.mean) / self.sigma) ** 2)
 
     def mu(self, x: float) -> float:
-        return math.exp(-0.5 * ((x - self.mean) / self.sigma) ** 2)
+        z = (x - self.mean) / self.sigma
+        return math.exp(-0.5 * (z * z))  # z * z: inf past 1e154, where ** raises OverflowError
 
     def peak(self) -> float:
         return self.mean

@@ -54,8 +54,8 @@ EXPRESSIONS = st.recursive(
 
 
 @st.composite
-def rule_files(draw) -> str:
-    mamdani = draw(st.booleans())
+def rule_files(draw, types: tuple[str, ...] = ("mamdani", "takagi_sugeno")) -> str:
+    mamdani = draw(st.sampled_from(types)) == "mamdani"
     lines = ["schema_version: 1", "name: random", f"type: {'mamdani' if mamdani else 'takagi_sugeno'}",
              "on_no_rule_fired: {action: default, value: 0}", f"on_out_of_range: {draw(st.sampled_from(['clip', 'extrapolate']))}",
              "inputs:"]

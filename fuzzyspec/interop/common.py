@@ -103,15 +103,33 @@ def exportable_term(term: Term, target: str = "FLL") -> Term | None:
 SCALE_PARAMETERS = frozenset({"sigma", "level", "exponent", "slope", "width", "rising", "falling", "left_sigma", "right_sigma"})
 
 
-# Which float a corner of a wrapped piece must sit on (see wrapped_piece): "below" — the
-# last x whose shifted reading is at most the corner (a zone of 0 to its left, a plateau of
-# 1 ending there, a peak); "above" — the first x whose reading is at least the corner.
-_CORNER_SIDES: dict[str, tuple[str, ...]] = {
-    "triangle": ("below", "below", "above"),
-    "trapezoid": ("below", "above", "below", "above"),
-    "left_shoulder": ("below", "above"),
-    "right_shoulder": ("below", "above"),
+# The role of each corner of the straight shapes, in parameter order.
+_CORNER_ROLES: dict[str, tuple[str, ...]] = {
+    "triangle": ("rise", "peak", "fall"),
+    "trapezoid": ("rise", "top", "top_end", "fall"),
+    "left_shoulder": ("top_end", "fall"),
+    "right_shoulder": ("rise", "top"),
 }
+
+
+def _corner_sides(roles: tuple[str, ...], values: list[float]) -> list[str]:
+    """Which float each corner must sit on: "below" — the last x whose reading is at most
+    the corner (the 0 before a rise, the end of a plateau); "above" — the first x whose
+    reading is at least it (the start of a plateau, the 0 after a fall). A vertical side
+    (a rise or fall of zero width) holds the top at its corner, so it takes the top's side."""
+    sides = []
+    for k, role in enumerate(roles):
+        vertical_before = k > 0 and values[k - 1] == values[k]
+        vertical_after = k + 1 < len(values) and values[k + 1] == values[k]
+        if role == "rise":
+            sides.append("above" if vertical_after else "below")
+        elif role == "peak":
+            sides.append("above" if vertical_before else "below")
+        elif role == "fall":
+            sides.append("below" if vertical_before else "above")
+        else:
+            sides.append("above" if role == "top" else "below")
+    return sides
 
 
 def wrapped_piece(term: Term, offset: float, lo: float, period: float) -> Term:
@@ -121,9 +139,10 @@ def wrapped_piece(term: Term, offset: float, lo: float, period: float) -> Term:
     place) and reads the piece at that value − offset. A corner goes on the float x at which
     that reading crosses it — fl(corner + offset) or a few units away — so at every input
     the exported piece is 0 or 1 exactly where the engine's is."""
-    sides = _CORNER_SIDES.get(term.shape)
-    if sides is None:
+    roles = _CORNER_ROLES.get(term.shape)
+    if roles is None:
         return shifted(term, offset)
+    sides = _corner_sides(roles, list(term.parameters().values()))
 
     def reading(x: float) -> float:
         return ((x - lo) % period + lo) - offset

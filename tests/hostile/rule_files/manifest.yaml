@@ -17,7 +17,8 @@
 - {file: sum_1000.yaml, command: validate, line: 15, expect: "a sum of n terms counts n − 1"}
 - {file: unary_10000.yaml, command: validate, line: 15, expect: "nested more than 100 levels deep"}
 - {file: condition_parens_200.yaml, command: validate, line: 14, expect: "brackets nested more than 100 deep"}
-- {file: constant_1e999.yaml, command: validate, line: 15, expect: "'1e999' is not a finite number"}
+- {file: constant_1e999.yaml, command: validate, line: 15, expect: "y: input should be a finite number (got inf)"}
+- {file: expression_1e999.yaml, command: validate, line: 15, expect: "the number 1e999 at position 5 is too large"}
 - {file: wrap_period_zero.yaml, command: validate, line: 15, expect: "'wrap(1, 0)' is not a finite number"}
 - {file: term_span_overflow.yaml, command: validate, line: 9, expect: "span more than a double can hold"}
 - {file: period_too_small.yaml, command: validate, line: 8, expect: "too small to turn into an angle"}
