@@ -29,7 +29,7 @@ from .output_plans import MamdaniPlan, TakagiSugenoPlan
 from .rule_tables import build_rule_tables
 from .norms import S_NORM_ARRAYS, T_NORM_ARRAYS, hedged_array
 from .rules import Clause, Condition, Rule
-from .scalar_path import ScalarPath
+from .scalar_path import ScalarPath, wrap_input  # noqa: F401 (wrap_input: the scalar twin of wrap_array)
 from .spec import InputSpec, OutputSpec, RuleFile
 from .terms import Term
 
@@ -301,7 +301,7 @@ class FuzzySystem:
         for i in self._inputs:
             if i.name == name:
                 if i.spec.circular is not None:  # the same wrap as evaluate()
-                    x = (x - i.spec.range.min) % i.spec.circular.period + i.spec.range.min
+                    x = wrap_array(x, i.spec.range.min, i.spec.circular.period)
                 return dict(zip(i.labels, i.memberships(x)))
         spec = self.spec.outputs.get(name)
         if spec is not None and spec.terms:
@@ -355,7 +355,7 @@ class FuzzySystem:
             if infinite.any():
                 raise EvaluationError(circular_infinity(self.source, i.name, float(a if scalar else a[_first(infinite)]),
                                                         "" if scalar else f" at {_first(infinite)}"))
-            return (a - lo) % i.spec.circular.period + lo
+            return wrap_array(a, lo, i.spec.circular.period)
         if self.spec.on_out_of_range == "extrapolate":
             return a
         outside = (a < lo) | (a > hi)
@@ -520,6 +520,12 @@ class FuzzySystem:
         if value.ndim == 0:
             self._held[name] = float(value)
         return value
+
+
+def wrap_array(a: np.ndarray, lo: float, period: float) -> np.ndarray:
+    """Array twin of :func:`fuzzyspec.scalar_path.wrap_input`."""
+    inside = (a >= lo) & (a < lo + period)
+    return a if inside.all() else np.where(inside, a, (a - lo) % period + lo)
 
 
 def circular_infinity(source: str, name: str, value: float, where: str = "") -> str:

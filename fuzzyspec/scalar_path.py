@@ -139,7 +139,7 @@ class ScalarPath:
             if period is not None:
                 if v - v != 0.0:
                     raise EvaluationError(circular_infinity(self.fis.source, self.expected[position], v))
-                v = (v - lo) % period + lo
+                v = wrap_input(v, lo, period)
                 xs[position] = v
             elif (v < lo or v > hi) and not self.extrapolate:
                 v = self._clipped(position, v, lo, hi)
@@ -182,6 +182,13 @@ class ScalarPath:
             name = self.expected[position]
             raise EvaluationError(f"{self.fis.source}: {name} = {v:g} is outside its range [{lo:g}, {hi:g}]")
         return lo if v < lo else hi
+
+
+def wrap_input(v: float, lo: float, period: float) -> float:
+    """A circular input read into [lo, lo + period): itself when already there (the
+    remainder would round lo + (v − lo) a unit in the last place off, and just below the
+    top of the range onto the bottom), else (v − lo) mod period + lo. The C is the same."""
+    return v if lo <= v < lo + period else (v - lo) % period + lo
 
 
 def _bits(mask: int) -> list[int]:

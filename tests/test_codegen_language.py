@@ -19,7 +19,7 @@ import fuzzyspec
 from fuzzyspec.codegen import CodegenRefusal, generate_c
 from fuzzyspec.codegen import context as codegen_context
 from fuzzyspec.codegen import mamdani, module, norms_c, shapes, takagi_sugeno
-from fuzzyspec.codegen.binding import CompiledSystem
+from fuzzyspec.codegen.binding import CEvaluationError, CompiledSystem
 from fuzzyspec.codegen.compiler import have_compiler
 
 from codegen_points import CXX, compare, cpp_errors, points
@@ -239,8 +239,16 @@ def test_extrapolate_reads_an_input_beyond_its_range_as_it_is():
     c = CompiledSystem(fis)
     inside, beyond = {"u": 10.0, "v": 2.0, "heading": 0.0, "k": 1.0}, {"u": 14.0, "v": 2.0, "heading": 0.0, "k": 1.0}
     assert fis.evaluate(beyond)["avg"] != fis.evaluate(inside)["avg"]   # not clipped: u = 14 reads differently
-    for point in (inside, beyond, {**beyond, "u": math.inf}):
+    for point in (inside, beyond):
         assert c.evaluate(point) == pytest.approx(fis.evaluate(point), rel=1e-12, abs=0)
+    # u = inf read as it is makes a consequent in u infinite where its rule fires: both refuse
+    # (issue 11: never a silent number), the engine naming the rule, the C with NOT_FINITE.
+    infinite = {**beyond, "u": math.inf}
+    with pytest.raises(fuzzyspec.EvaluationError, match=r"fires and gives 'avg' = inf \(not a finite number\)"):
+        fis.evaluate(infinite)
+    with pytest.raises(CEvaluationError) as exc:
+        c.evaluate(infinite)
+    assert (exc.value.kind, exc.value.name) == ("NOT_FINITE", "avg")
 
 
 @needs_cc

@@ -93,11 +93,14 @@ def circular_files(draw) -> str:
     lo = draw(st.sampled_from([-period / 2, 0.0]))
     hi = lo + period
     fraction = st.floats(0.01, 0.3)
+    # A side is vertical or at least 1% of the period wide: on a side a few 1e-10 wide the
+    # two arithmetics (fl(x − p) − a against x − fl(a + p)) round the slope apart by 1e-4.
+    side = st.one_of(st.just(0.0), st.floats(0.01, 0.2))
     c = hi + draw(fraction) * period
     b = c - draw(st.floats(0.05, 0.3)) * period
-    a = b - draw(st.floats(0.0, 0.2)) * period
+    a = b - draw(side) * period
     a2 = lo - draw(fraction) * period
-    b2 = a2 + draw(st.floats(0.0, 0.2)) * period
+    b2 = a2 + draw(side) * period
     c2 = b2 + draw(st.floats(0.05, 0.2)) * period
     mid = (lo + hi) / 2
     return f"""schema_version: 1

@@ -66,7 +66,7 @@ class CompiledSystem:
         code, outputs = self.call(values)
         if code:
             kind, index = _KIND_NAMES.get(code & 15, str(code & 15)), code >> 4
-            names = self.code.outputs if kind == "NO_RULE_FIRED" else self.code.inputs
+            names = self.code.outputs if kind in ("NO_RULE_FIRED", "NOT_FINITE") else self.code.inputs
             name = names[index] if index < len(names) else f"#{index}"
             raise CEvaluationError(f"{self.code.prefix}_evaluate: {ERROR_KINDS[kind][1] if kind in ERROR_KINDS else kind} "
                                    f"({name})", kind, name)

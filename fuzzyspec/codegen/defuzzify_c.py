@@ -354,7 +354,7 @@ class GridLoop(Defuzzifier):
         n = self.ctx.numbers
         body(f"{self.ctx.real} peak = {n.literal(0)}, y, f;", "long k;")
         self._loop(body, ["if (f > peak) peak = f;"])
-        body("if (!(peak > 0)) return 0;", f"peak -= {n.literal(_AT_MAXIMUM)};  /* at the maximum, to rounding */")
+        body("if (!(peak > 0)) return 0;", f"peak -= {n.literal(_AT_MAXIMUM)} * peak;  /* at the maximum, to rounding (relative) */")
 
     def _mean_of_maximum(self, body: Code) -> None:
         n = self.ctx.numbers

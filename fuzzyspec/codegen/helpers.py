@@ -90,13 +90,12 @@ static {R} {p}pymod({R} a, {R} b)
     return m;
 }""", math=("fmod",)),
     "wrap_input": Helper("""\
-/* A circular input read into [lo, lo + period): (x - lo) % period + lo, the fmod only
- * when x is outside (inside, the remainder is x - lo exactly). */
+/* A circular input read into [lo, lo + period): x itself when already there, else
+ * (x - lo) % period + lo (scalar_path.wrap_input). */
 static {R} {p}wrap_input({R} x, {R} lo, {R} period)
 {
-    {R} t = x - lo;
-    if (t < {0} || t >= period) t = {p}pymod(t, period);
-    return t + lo;
+    if (x >= lo && x < lo + period) return x;
+    return {p}pymod(x - lo, period) + lo;
 }""", needs=("pymod",)),
     "power": Helper("""\
 /* ((x - zero) / (one - zero)) ^ exponent, the base clipped to [0, 1] (terms.py Power). */

@@ -29,6 +29,7 @@ ERROR_KINDS = {
     "NAN": (1, "an input or signal is NaN, or a circular input is infinite"),
     "OUT_OF_RANGE": (2, "an input is outside its range and the file says on_out_of_range: error"),
     "NO_RULE_FIRED": (3, "no rule fired for an output whose on_no_rule_fired is error"),
+    "NOT_FINITE": (4, "a rule fired with a consequent that is not a finite number, or an output overflowed"),
 }
 
 
@@ -255,6 +256,8 @@ def _evaluate(ctx: Context, outputs: list) -> str:
     r = ctx.real
     body = Code(level=1)
     body(f"{r} mu[{P}_SLOTS];", f"{r} value;")
+    if ctx.layout.fis.type == "takagi_sugeno":
+        body("int fired;")
     body(f"{r} {', '.join(ctx.variables[i] for i in fis.input_names)};")
     circular_expr = [o for o in outputs if getattr(o, "turn", None) and o.uses_expressions]
     table_lists = bool(layout.list_rules) and not ctx.straight_list
@@ -350,10 +353,14 @@ def _store_output(ctx: Context, body: Code, k: int, name: str, call: str) -> Non
     fis = ctx.layout.fis
     policy = fis.spec.no_rule_fired(name)
     field = f"out->{c_name(name)}"
+    P = ctx.prefix.upper()
+    if fis.type == "takagi_sugeno":  # -1: not a finite number (fuzzyspec/finite.py), never a default
+        body(f"fired = {call};", f"if (fired < 0) return {P}_ERR_NOT_FINITE | ({k} << 4);")
+        call = "fired"
     if policy.action == "default":
         body(f"{field} = {call} ? value : {ctx.lit(policy.fallback)};")
     elif policy.action == "hold":
         body(f"if ({call}) {field} = value;  /* else hold: keep the last value */")
     else:
-        body(f"if (!{call}) return {ctx.prefix.upper()}_ERR_NO_RULE_FIRED | ({k} << 4);", f"{field} = value;")
+        body(f"if (!{call}) return {P}_ERR_NO_RULE_FIRED | ({k} << 4);", f"{field} = value;")
 

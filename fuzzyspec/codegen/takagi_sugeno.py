@@ -132,15 +132,19 @@ class TakagiSugenoOutput(RuleWalk):
         kind = "weighted circular mean" if self.turn is not None else METHODS[self.method]
         clip = f", clipped to [{self.spec.range.min:g}, {self.spec.range.max:g}]" if self.spec.range else ""
         head = [f"/* {self.name}{' [' + self.spec.unit + ']' if self.spec.unit else ''}: the {kind} of the "
-                f"consequents{clip}; 0 when no rule fired, else 1. */",
+                f"consequents{clip}; 0 when no rule fired, -1 when it is not a finite number, else 1. */",
                 f"static int {self.function}({', '.join(params)})", "{"]
         ctx.functions.append("\n".join(head + body.lines + ["}"]))
 
     def _accumulate(self, code: Code, value: str, sine: str, cosine: str) -> None:
+        # A rule that does not fire adds nothing (its consequent may be inf or NaN there, as
+        # 1/x at x = 0); skipping it changes no bit of the sums (they only gain exact zeros).
+        guard = "if (w != 0) " if self.uses_expressions else ""
         if self.turn is None:
-            code("total += w;", f"sum += w * {value};")
+            code(f"{guard}{{ total += w; sum += w * {value}; }}" if guard else "total += w;", *([] if guard else [f"sum += w * {value};"]))
         else:
-            code("total += w;", f"ys += w * {sine};", f"xs += w * {cosine};")
+            code(f"{guard}{{ total += w; ys += w * {sine}; xs += w * {cosine}; }}" if guard else "total += w;",
+                 *([] if guard else [f"ys += w * {sine};", f"xs += w * {cosine};"]))
 
     def _pick(self, base: str, index: str, has_expr: bool) -> tuple[str, str, str]:
         """C for the consequent (and its sine, cosine) at ``base[index]``."""
@@ -175,12 +179,12 @@ class TakagiSugenoOutput(RuleWalk):
 
     def _tail(self, code: Code) -> None:
         ctx = self.ctx
-        code("if (!(total > 0)) return 0;")
+        code("if (total != total) return -1;  /* a NaN firing strength */", "if (!(total > 0)) return 0;")
         if self.turn is None:
             code("w = sum / total;" if self.method == "weighted_average" else "w = sum;  /* weighted_sum: no division */")
         else:
             code(f"w = {ctx.helpers.need_math('atan2')}(ys, xs) / {ctx.lit(self.turn)};")
-        code("if (w != w) return 0;  /* a NaN consequent: counted as no rule fired, as in the engine */")
+        code("if (w - w != 0) return -1;  /* a rule fired with a consequent that is not finite, or the sum overflowed */")
         if self.spec.range is not None:
             lo, hi = ctx.lit(self.spec.range.min), ctx.lit(self.spec.range.max)
             code(f"w = w < {lo} ? {lo} : (w > {hi} ? {hi} : w);")

@@ -21,6 +21,7 @@ from ..errors import Location, Problem, SpecError
 from ..inference import FuzzySystem
 from ..rule_yaml import plain, rule_file_yaml, term_data  # noqa: F401 (term_data: part of this module's API)
 from ..rules import Rule
+from ..scalar_path import wrap_input
 from ..spec import InputSpec
 from ..points_term import Points
 from ..smooth_terms import Cosine
@@ -134,18 +135,17 @@ def _corner_sides(roles: tuple[str, ...], values: list[float]) -> list[str]:
 
 def wrapped_piece(term: Term, offset: float, lo: float, period: float) -> Term:
     """``term`` moved by ``offset`` (± one period), its corners placed where the engine's
-    reading of an input x has them: the engine wraps x into [lo, lo + period) as
-    (x − lo) mod period + lo (which can move an x already inside by a unit in the last
-    place) and reads the piece at that value − offset. A corner goes on the float x at which
-    that reading crosses it — fl(corner + offset) or a few units away — so at every input
-    the exported piece is 0 or 1 exactly where the engine's is."""
+    reading of an input x has them: the engine reads the piece at fl(x − offset), x in
+    [lo, lo + period). A corner goes on the float x at which that reading crosses it —
+    fl(corner + offset) or a unit in the last place away — so at every input the
+    exported piece is 0 or 1 exactly where the engine's is."""
     roles = _CORNER_ROLES.get(term.shape)
     if roles is None:
         return shifted(term, offset)
     sides = _corner_sides(roles, list(term.parameters().values()))
 
     def reading(x: float) -> float:
-        return ((x - lo) % period + lo) - offset
+        return wrap_input(x, lo, period) - offset
 
     hi = lo + period  # (outside [lo, hi) no input is read, and the reading is not monotone)
     moved = {name: engine_corner(value, value + offset, reading, side) if lo <= value + offset <= hi else value + offset
