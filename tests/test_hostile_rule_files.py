@@ -201,18 +201,22 @@ def test_an_alias_bomb_is_refused_before_it_expands():
 
 
 def test_fll_wrapped_corners_are_where_the_engine_reads_them():
-    """The corner of a wrapped piece is the float at which the engine's wrapped reading
-    crosses the corner (fl(c − period) is off by a unit in the last place here)."""
+    """The corner of a wrapped piece is the first float at which the engine's reading
+    fl(x − period) reaches the corner; the plain shift fl(c + period) is a few units in
+    the last place above it here, so the exported piece would stay non-zero a little past
+    where the engine's is already 0 (and the reverse at other corners)."""
     from fuzzyspec.interop.common import wrapped_piece
+    from fuzzyspec.scalar_path import wrap_input
     from fuzzyspec.terms import Triangle
 
     lo, period = -50.0, 100.0
-    term = Triangle(a=-76.2325665674976, b=-71.68619606427944, c=-53.25447247306755)
+    term = Triangle(a=-99.0, b=-96.0, c=-93.28178779437994)   # reaches below lo: a piece moved up by one period
     piece = wrapped_piece(term, period, lo, period)
 
-    def reading(x: float) -> float:     # the engine: wrap into [lo, lo + period), then read at x − period
-        return ((x - lo) % period + lo) - period
+    def reading(x: float) -> float:    # the engine: x in [lo, lo + period) read as itself, the piece at x − period
+        return wrap_input(x, lo, period) - period
 
     c = piece.c
-    assert reading(c) >= term.c > reading(np.nextafter(c, -np.inf))
-    assert c != term.c + period   # the plain shift would put it one unit in the last place off
+    assert reading(c) >= term.c > reading(float(np.nextafter(c, -np.inf)))
+    assert c < term.c + period         # the plain shift: a few floats later
+    assert term.mu(reading(term.c + period)) == 0.0 < term.mu(reading(float(np.nextafter(c, -np.inf))))
