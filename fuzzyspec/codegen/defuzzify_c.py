@@ -51,6 +51,13 @@ class Defuzzifier:
         return f"{self.ctx.prefix}_defuzzify_{self.output}"
 
     @property
+    def empty(self) -> str:
+        """What the function returns when rules fired but the set is empty: -1 (an error,
+        as the engine's) in double; 0 (no rule fired) in float, whose set can underflow
+        to zero where the engine's double one is only tiny."""
+        return "-1" if self.ctx.real == "double" else "0"
+
+    @property
     def spec(self):
         return self.ctx.layout.fis.spec.outputs[self.output]
 
@@ -123,7 +130,7 @@ class ExactPieces(Defuzzifier):
             k = subsets.index(p.subset)
             args = [p.sign, p.lo, p.hi, p.slope, p.intercept, p.slope * p.lo + p.intercept, p.slope * p.hi + p.intercept]
             body(f"if (lv[{k}] > 0) {piece}(lv[{k}], {', '.join(n.literal(v) for v in args)}, &area, &moment);")
-        body("if (!(area > 0)) return 0;", f"*value = (moment / {n.literal(6.0)}) / (area / {n.literal(2.0)});",
+        body(f"if (!(area > 0)) return {self.empty};  /* rules fired (the caller checked), but the set is empty */", f"*value = (moment / {n.literal(6.0)}) / (area / {n.literal(2.0)});",
              "return 1;")
         self._function(body)
 
@@ -182,7 +189,7 @@ class ExactSorted(ExactPieces):
         body("h = ys[i + 1] - ys[i];", "area += h * (fs[i] + fs[i + 1]);",
              f"moment += h * (fs[i] * ({two} * ys[i] + ys[i + 1]) + fs[i + 1] * (ys[i] + {two} * ys[i + 1]));")
         body.close().close()
-        body("if (!(area > 0)) return 0;", f"*value = (moment / {n.literal(6.0)}) / (area / {two});", "return 1;")
+        body(f"if (!(area > 0)) return {self.empty};  /* rules fired (the caller checked), but the set is empty */", f"*value = (moment / {n.literal(6.0)}) / (area / {two});", "return 1;")
         self._function(body)
 
 
@@ -244,7 +251,7 @@ class GridPieces(Defuzzifier):
         for s_, sign, first, last, slope, intercept in self.pieces:
             args = f"{n.literal(sign)}, {first}, {last}, {n.literal(slope)}, {n.literal(intercept)}"
             body(f"if (lv[{s_}] > 0) {piece}(lv[{s_}], {args}, {n.literal(lo)}, {n.literal(step)}, &area, &moment);")
-        body("if (!(area > 0)) return 0;", "*value = moment / area;", "return 1;")
+        body(f"if (!(area > 0)) return {self.empty};  /* rules fired (the caller checked), but the set is empty */", "*value = moment / area;", "return 1;")
         self.ctx.functions.append("\n".join([f"static int {self.function}(const {r} *level, {r} *value)", "{"]
                                             + body.lines + ["}"]))
 
@@ -332,7 +339,7 @@ class GridLoop(Defuzzifier):
         body(f"{self.ctx.real} area = {n.literal(0)}, moment = {n.literal(0)}, y, f;", "long k;")
         self._loop(body, [f"if (k == 0 || k == {self.resolution - 1}) f = {n.literal(0.5)} * f;",
                           "area += f;", "moment += f * y;"])
-        body("if (!(area > 0)) return 0;", "*value = moment / area;", "return 1;")
+        body(f"if (!(area > 0)) return {self.empty};  /* rules fired (the caller checked), but the set is empty */", "*value = moment / area;", "return 1;")
 
     def _bisector(self, body: Code) -> None:
         n = self.ctx.numbers
@@ -343,7 +350,7 @@ class GridLoop(Defuzzifier):
         body(f"{self.ctx.real} total = {n.literal(0)}, cum = {n.literal(0)}, before = {n.literal(0)}, f0, y, f, half;", "long k;")
         body(f"f0 = {self._set}(level, {self._args}{n.literal(lo)});")
         self._loop(body, [f"total += {half} * (f + f0) * {step};", "f0 = f;"], first=1)
-        body("if (!(total > 0)) return 0;", f"half = {half} * total;", f"f0 = {self._set}(level, {self._args}{n.literal(lo)});")
+        body(f"if (!(total > 0)) return {self.empty};  /* rules fired, but the set is empty */", f"half = {half} * total;", f"f0 = {self._set}(level, {self._args}{n.literal(lo)});")
         self._loop(body, ["before = cum;", f"cum += {half} * (f + f0) * {step};", "if (cum >= half) break;", "f0 = f;"],
                    first=1)
         body(f"if (k == {self.resolution}) k = {self.resolution - 1};  /* (cannot happen: the last sum is the total) */",
@@ -354,7 +361,7 @@ class GridLoop(Defuzzifier):
         n = self.ctx.numbers
         body(f"{self.ctx.real} peak = {n.literal(0)}, y, f;", "long k;")
         self._loop(body, ["if (f > peak) peak = f;"])
-        body("if (!(peak > 0)) return 0;", f"peak -= {n.literal(_AT_MAXIMUM)} * peak;  /* at the maximum, to rounding (relative) */")
+        body(f"if (!(peak > 0)) return {self.empty};  /* rules fired, but the set is empty */", f"peak -= {n.literal(_AT_MAXIMUM)} * peak;  /* at the maximum, to rounding (relative) */")
 
     def _mean_of_maximum(self, body: Code) -> None:
         n = self.ctx.numbers

@@ -93,13 +93,14 @@ class MamdaniOutput(RuleWalk):
         self.walk(body)
         if self.by_rule:
             body(f"w = {z};", "{", "    int k;", f"    for (k = 0; k < {n}; k++) w += level[k];", "}",
-                 "if (!(w > 0)) return 0;")
+                 "if (w != w) return -1;  /* a NaN firing strength */", "if (!(w > 0)) return 0;")
         else:
-            body("if (!(" + " || ".join(f"level[{t}] > 0" for t in range(n)) + ")) return 0;")
+            body("if (" + " || ".join(f"level[{t}] != level[{t}]" for t in range(n)) + ") return -1;  /* a NaN firing strength */",
+                 "if (!(" + " || ".join(f"level[{t}] > 0" for t in range(n)) + ")) return 0;")
         body(f"return {defuzzifier.function}(level, {'term, ' if self.by_rule else ''}value);")
         params = ([f"const {r} *mu"] if self.uses_mu else []) + ([f"const {r} *w_rule"] if self.uses_list else []) + [f"{r} *value"]
         head = [f"/* {self.name}{' [' + self.spec.unit + ']' if self.spec.unit else ''}: Mamdani, "
-                f"{defuzzifier.description}; 0 when no rule fired, else 1. */",
+                f"{defuzzifier.description}; 0 when no rule fired, -1 when rules fired but leave nothing to defuzzify, else 1. */",
                 f"static int {self.function}({', '.join(params)})", "{"]
         ctx.functions.append("\n".join(head + body.lines + ["}"]))
 

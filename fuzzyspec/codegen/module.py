@@ -29,7 +29,7 @@ ERROR_KINDS = {
     "NAN": (1, "an input or signal is NaN, or a circular input is infinite"),
     "OUT_OF_RANGE": (2, "an input is outside its range and the file says on_out_of_range: error"),
     "NO_RULE_FIRED": (3, "no rule fired for an output whose on_no_rule_fired is error"),
-    "NOT_FINITE": (4, "a rule fired with a consequent that is not a finite number, or an output overflowed"),
+    "NOT_FINITE": (4, "a rule fired with a consequent that is not a finite number, an output overflowed, or rules fired but left an empty set"),
 }
 
 
@@ -255,9 +255,7 @@ def _evaluate(ctx: Context, outputs: list) -> str:
     P = p.upper()
     r = ctx.real
     body = Code(level=1)
-    body(f"{r} mu[{P}_SLOTS];", f"{r} value;")
-    if ctx.layout.fis.type == "takagi_sugeno":
-        body("int fired;")
+    body(f"{r} mu[{P}_SLOTS];", f"{r} value;", "int fired;")
     body(f"{r} {', '.join(ctx.variables[i] for i in fis.input_names)};")
     circular_expr = [o for o in outputs if getattr(o, "turn", None) and o.uses_expressions]
     table_lists = bool(layout.list_rules) and not ctx.straight_list
@@ -354,9 +352,9 @@ def _store_output(ctx: Context, body: Code, k: int, name: str, call: str) -> Non
     policy = fis.spec.no_rule_fired(name)
     field = f"out->{c_name(name)}"
     P = ctx.prefix.upper()
-    if fis.type == "takagi_sugeno":  # -1: not a finite number (fuzzyspec/finite.py), never a default
-        body(f"fired = {call};", f"if (fired < 0) return {P}_ERR_NOT_FINITE | ({k} << 4);")
-        call = "fired"
+    # -1: not a finite number, or rules fired but their set is empty (fuzzyspec/finite.py): never a default
+    body(f"fired = {call};", f"if (fired < 0) return {P}_ERR_NOT_FINITE | ({k} << 4);")
+    call = "fired"
     if policy.action == "default":
         body(f"{field} = {call} ? value : {ctx.lit(policy.fallback)};")
     elif policy.action == "hold":
