@@ -18,12 +18,19 @@ from operator import mul
 from typing import TYPE_CHECKING, Callable, Mapping
 
 from .errors import EvaluationError
+from .finite import NotFinite
 from .membership_kernels import input_reader, scalar_kernel, wrapped_scalar_kernel
 from .norms import S_NORMS, T_NORMS, hedged
 from .rule_tables import RuleTables
 
 if TYPE_CHECKING:  # pragma: no cover
     from .inference import FuzzySystem
+
+
+def circular_infinity(source: str, name: str, value: float) -> str:
+    from .inference import circular_infinity as message  # (inference imports this module)
+
+    return message(source, name, value)
 
 SPARSE_FROM_RULES = 32
 
@@ -80,6 +87,12 @@ class ScalarPath:
     # -- evaluate ----------------------------------------------------------------------
     def __call__(self, values: Mapping[str, float]) -> dict[str, float]:
         xs = self._read(values)
+        try:
+            return self._evaluate(xs)
+        except NotFinite as exc:
+            raise self.fis._not_finite(exc, dict(zip(self.expected, xs))) from None
+
+    def _evaluate(self, xs: list[float]) -> dict[str, float]:
         m, fired = self._memberships(xs)
         rules = _bits(fired) if self.sparse else self.every_rule
         strengths = self.strengths(m, rules)
@@ -124,7 +137,9 @@ class ScalarPath:
         for position, lo, hi, period, read, single, free, masks in self.readers:
             v = xs[position]
             if period is not None:
-                v = (v - lo) % period + lo
+                if v - v != 0.0:
+                    raise EvaluationError(circular_infinity(self.fis.source, self.expected[position], v))
+                v = wrap_input(v, lo, period)
                 xs[position] = v
             elif (v < lo or v > hi) and not self.extrapolate:
                 v = self._clipped(position, v, lo, hi)
@@ -167,6 +182,13 @@ class ScalarPath:
             name = self.expected[position]
             raise EvaluationError(f"{self.fis.source}: {name} = {v:g} is outside its range [{lo:g}, {hi:g}]")
         return lo if v < lo else hi
+
+
+def wrap_input(v: float, lo: float, period: float) -> float:
+    """A circular input read into [lo, lo + period): itself when already there (the
+    remainder would round lo + (v − lo) a unit in the last place off, and just below the
+    top of the range onto the bottom), else (v − lo) mod period + lo. The C is the same."""
+    return v if lo <= v < lo + period else (v - lo) % period + lo
 
 
 def _bits(mask: int) -> list[int]:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import re
+import struct
 from dataclasses import dataclass, field
 from typing import Any, Iterable
 
@@ -20,6 +21,7 @@ from ..errors import Location, Problem, SpecError
 from ..inference import FuzzySystem
 from ..rule_yaml import plain, rule_file_yaml, term_data  # noqa: F401 (term_data: part of this module's API)
 from ..rules import Rule
+from ..scalar_path import wrap_input
 from ..spec import InputSpec
 from ..points_term import Points
 from ..smooth_terms import Cosine
@@ -102,6 +104,88 @@ def exportable_term(term: Term, target: str = "FLL") -> Term | None:
 SCALE_PARAMETERS = frozenset({"sigma", "level", "exponent", "slope", "width", "rising", "falling", "left_sigma", "right_sigma"})
 
 
+# The role of each corner of the straight shapes, in parameter order.
+_CORNER_ROLES: dict[str, tuple[str, ...]] = {
+    "triangle": ("rise", "peak", "fall"),
+    "trapezoid": ("rise", "top", "top_end", "fall"),
+    "left_shoulder": ("top_end", "fall"),
+    "right_shoulder": ("rise", "top"),
+}
+
+
+def _corner_sides(roles: tuple[str, ...], values: list[float]) -> list[str]:
+    """Which float each corner must sit on: "below" — the last x whose reading is at most
+    the corner (the 0 before a rise, the end of a plateau); "above" — the first x whose
+    reading is at least it (the start of a plateau, the 0 after a fall). A vertical side
+    (a rise or fall of zero width) holds the top at its corner, so it takes the top's side."""
+    sides = []
+    for k, role in enumerate(roles):
+        vertical_before = k > 0 and values[k - 1] == values[k]
+        vertical_after = k + 1 < len(values) and values[k + 1] == values[k]
+        if role == "rise":
+            sides.append("above" if vertical_after else "below")
+        elif role == "peak":
+            sides.append("above" if vertical_before else "below")
+        elif role == "fall":
+            sides.append("below" if vertical_before else "above")
+        else:
+            sides.append("above" if role == "top" else "below")
+    return sides
+
+
+def wrapped_piece(term: Term, offset: float, lo: float, period: float) -> Term:
+    """``term`` moved by ``offset`` (± one period), its corners placed where the engine's
+    reading of an input x has them: the engine reads the piece at fl(x − offset), x in
+    [lo, lo + period). A corner goes on the float x at which that reading crosses it —
+    fl(corner + offset) or a unit in the last place away — so at every input the
+    exported piece is 0 or 1 exactly where the engine's is."""
+    roles = _CORNER_ROLES.get(term.shape)
+    if roles is None:
+        return shifted(term, offset)
+    sides = _corner_sides(roles, list(term.parameters().values()))
+
+    def reading(x: float) -> float:
+        return wrap_input(x, lo, period) - offset
+
+    hi = lo + period  # (outside [lo, hi) no input is read, and the reading is not monotone)
+    moved = {name: engine_corner(value, value + offset, reading, side) if lo <= value + offset <= hi else value + offset
+             for (name, value), side in zip(term.parameters().items(), sides)}
+    return term.model_copy(update=moved)
+
+
+def engine_corner(corner: float, guess: float, reading, side: str) -> float:
+    """The last float x near ``guess`` with reading(x) ≤ ``corner`` ("below"), or the first
+    with reading(x) ≥ ``corner`` ("above"); ``reading`` is monotone. By bisection over the
+    floats themselves: many x can share one reading when |x| ≪ the period."""
+    reach = 8.0 * math.ulp(max(abs(corner), abs(guess), abs(corner - guess)))
+    low, high = _ordered(guess - reach), _ordered(guess + reach)
+    if side == "below":   # largest x with reading(x) <= corner
+        while low < high:
+            middle = (low + high + 1) // 2
+            if reading(_float(middle)) <= corner:
+                low = middle
+            else:
+                high = middle - 1
+        return _float(low)
+    while low < high:     # smallest x with reading(x) >= corner
+        middle = (low + high) // 2
+        if reading(_float(middle)) >= corner:
+            high = middle
+        else:
+            low = middle + 1
+    return _float(low)
+
+
+def _ordered(x: float) -> int:
+    """A float's place among all floats, as an integer (monotone in x)."""
+    bits = struct.unpack("<q", struct.pack("<d", x))[0]
+    return bits if bits >= 0 else -(bits & 0x7FFFFFFFFFFFFFFF)
+
+
+def _float(n: int) -> float:
+    return struct.unpack("<d", struct.pack("<q", n if n >= 0 else (-n) | -0x8000000000000000))[0]
+
+
 def shifted(term: Term, offset: float) -> Term:
     """The same shape moved by ``offset`` along x."""
     if isinstance(term, Points):
@@ -177,7 +261,7 @@ def _split_wrapping_terms(exported: ExportInput) -> None:
         names = [label]
         for k, offset in enumerate(offsets):
             piece = fresh_name(f"{label}{WRAP_SUFFIX}{k + 1 if len(offsets) > 1 else ''}", exported.terms)
-            exported.terms[piece] = shifted(term, offset)
+            exported.terms[piece] = wrapped_piece(term, offset, lo, period)
             names.append(piece)
         exported.pieces[label] = tuple(names)
 
@@ -349,8 +433,10 @@ def _is_shift(piece: dict[str, Any], term: dict[str, Any], period: float) -> boo
         xs = [(float(a["x"]) - float(b["x"]), a["mu"] == b["mu"]) for a, b in zip(term["points"], piece["points"])]
         offsets = {d for d, same in xs} if all(same for _, same in xs) and len(xs) == len(piece["points"]) else set()
         return len(offsets) == 1 and math.isclose(abs(offsets.pop()), period)
-    offsets = {float(term[k]) - float(piece[k]) for k in term if k != "shape" and k not in SCALE_PARAMETERS}
-    return len(offsets) == 1 and math.isclose(abs(offsets.pop()), period)
+    # (the export places each corner where the engine's wrapped reading has it, a few units
+    # in the last place from corner ± period: wrapped_piece)
+    offsets = [float(term[k]) - float(piece[k]) for k in term if k != "shape" and k not in SCALE_PARAMETERS]
+    return bool(offsets) and all(math.isclose(o, offsets[0]) for o in offsets) and math.isclose(abs(offsets[0]), period)
 
 
 def constant_label(fis: FuzzySystem, value: float) -> str:
