@@ -186,8 +186,10 @@ def test_an_infinite_circular_input_is_an_error_not_the_default():
 def test_a_set_value_nested_100000_deep_is_refused_with_its_place():
     from fuzzy_diag.scenarios.overrides import parse_override
 
-    with pytest.raises(SpecError, match=r"--set a\.b=\[\[.*:1:\d+: "):
+    with pytest.raises(SpecError, match=r"--set a\.b=\[\[.*at most 10,000"):  # too long to be read at all
         parse_override("a.b=" + "[" * 100_000 + "]" * 100_000)
+    with pytest.raises(SpecError, match=r"--set a\.b=\[\[.*:1:65: nested more than 64"):  # the place of the 65th level
+        parse_override("a.b=" + "[" * 1_000 + "]" * 1_000)
 
 
 def test_an_alias_bomb_is_refused_before_it_expands():

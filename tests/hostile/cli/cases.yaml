@@ -258,7 +258,7 @@
 # -- --set values -------------------------------------------------------------------------
 - name: set-value-nested-deep
   args: [simulate, "builtin:static_obstacle", -q, -o, run, --set, "robot.start.x={deep}"]
-  expect: ["--set robot.start.x=[[[", deeper than 32]
+  expect: ["--set robot.start.x=[[[", ":1:65:", nested more than 64 levels deep]   # the file limits (fuzzyspec.source.check_limits) run first
 
 - name: set-value-alias-bomb
   args: [simulate, "builtin:static_obstacle", -q, -o, run, --set,
@@ -271,7 +271,7 @@
 
 - name: set-value-python-tag
   args: [simulate, "builtin:static_obstacle", -q, -o, run, --set, "robot.start.x=!!python/name:os.system"]
-  expect: ["--set robot.start.x=!!python/name:os.system", cannot read the value]
+  expect: ["--set robot.start.x=!!python/name:os.system", tags are not part of the language]
 
 # -- inputs that are no regular file ---------------------------------------------------
 - name: import-from-a-named-pipe
