@@ -10,21 +10,34 @@ description: >-
   our choice. Inputs: breached = d_obs / R_safe_sta (d_obs the clearance between the
   robot footprint and the obstacle surface, see diagnostic_robot.yaml), theta_obs the
   obstacle bearing (the paper's theta_sta_obs), d_boundary and delta_theta as in
-  navigation.yaml (same partitions). Signals theta_fault and theta_boundary enter only
-  the sign of the Z-column consequents.
-  Z column, F/M rows (obstacle ahead, "steer toward the fault"): the paper writes
-  sgn(theta_fault) * L3. Read literally this chatters when the fault lies behind the
-  obstacle: turning left moves a dead-ahead fault to the right, the sign flips, and the
-  robot weaves into the obstacle (tests/test_runner.py found it). We write
-  side(theta_fault - theta_obs) * L3: pass the obstacle on the side the fault lies
-  relative to the OBSTACLE. A heading change shifts both bearings alike, so the sign no
-  longer flips as the robot turns; at the Z centre (theta_obs = 0) it is exactly the
-  paper's sgn(theta_fault), and inside Z (|theta_obs| < 30) it has the paper's sign
-  whenever |theta_fault| >= 30 (the difference is left unwrapped on purpose, so a fault
-  behind the robot keeps the paper's sgn(theta_fault)).
-  Ties: side(x) is +1 for x >= 0 (sgn with 0 read as +1), so a fault exactly behind the
-  obstacle, or equipment dead ahead (side(-theta_boundary) = -sgn(theta_boundary) with 0
-  read as +1), turns LEFT, the choice the paper reports for its head-on case (6.3).
+  navigation.yaml (same partitions).
+  Z, SP and SN columns (issue 10, our design; departs from Table 3): the sign of the
+  steering is the signal pass_side (+1: pass the obstacle on its left, -1: its right),
+  chosen once per avoidance episode by the controller (scenarios/preprocessing.py
+  static_pass_side) and kept until the robot is back in navigation. Why: the paper's Z
+  cells are sgn(theta_fault) in rows F/M and -sgn(theta_boundary) in rows N/VN; between
+  the rows (d_boundary 0.10-0.45 m) both fire and, with opposite signs, their weighted
+  mean is about 0: static-3 drove straight into its pillar. Between the Z column and
+  SP/SN (obstacle 0-30 deg off) Z's "toward the fault" and SP/SN's "away from the
+  obstacle" cancelled the same way (a generated world, seed 1001 no. 55, hit its
+  obstacle). And the paper's "away from the obstacle" in SP/SN drove the robot into the
+  gap between an obstacle and a wall too narrow to pass (issue 10, failure mode 4). One
+  signed choice for the whole forward sector removes the cancellation and lets the choice
+  see the walls. pass_side is, in order: the natural side (away from the obstacle's
+  bearing, the smaller turn) when the fault's direction lies beyond the obstacle on that
+  side, clear of it; the only open side when an equipment wall closes the other (gap
+  between the obstacle and the wall narrower than protection margin + half the robot's
+  width + 5 cm); the natural side when the obstacle is 5 deg or more off the heading;
+  else the fault's side of the obstacle, sgn(theta_fault - theta_obs) with 0 read as
+  left (the paper's Z cell; relative to the obstacle so that turning does not flip it,
+  the left tie the paper reports for its head-on case, 6.3). With the natural side
+  chosen (no wall, obstacle off-axis) the SP/SN cells are exactly the paper's -L2/+L2;
+  passing across the obstacle's front (pass_side toward its bearing, chosen only when a
+  turn that way clears it) they are L3 toward pass_side: the crossing needs the hardest
+  turn (at L2 a generated world, seed 1000 no. 73, turned too wide and hit its obstacle);
+  the Z cell is the paper's sgn(theta_fault) * L3 whenever the fault lies on the natural
+  side. MP/MN/HP/HN keep the paper's cells. theta_fault and theta_boundary are no longer
+  read here (they enter pass_side).
 type: takagi_sugeno
 
 operators: {and: product, or: max}
@@ -111,8 +124,7 @@ inputs:
       L: {shape: right_shoulder, a: DT_M, b: DT_L}
 
 signals:
-  theta_fault: {unit: deg}      # fault azimuth (fault_azimuth.yaml), robot frame
-  theta_boundary: {unit: deg}   # bearing of the nearest equipment, robot frame
+  pass_side: {unit: "1"}        # +1 / -1: pass the obstacle on its left / right (see description; issue 10)
 
 outputs:
   steering:
@@ -133,11 +145,11 @@ tables:
     output: steering
     given: {breached: PC}
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
-    rows:
+    rows:   # the paper's two rows now have the same cells (one pass_side for both; see description)
       - when: {d_boundary: [F, M]}
-        cells: {Z: "side(theta_fault - theta_obs) * L3", SP: -L2, SN: +L2, MP: -L1, MN: +L1, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3", SP: "min(pass_side, 0) * L2 + max(pass_side, 0) * L3", SN: "max(pass_side, 0) * L2 + min(pass_side, 0) * L3", MP: -L1, MN: +L1, HP: 0, HN: 0}
       - when: {d_boundary: [N, VN]}
-        cells: {Z: "side(-theta_boundary) * L3", SP: -L2, SN: +L2, MP: -L1, MN: +L1, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3", SP: "min(pass_side, 0) * L2 + max(pass_side, 0) * L3", SN: "max(pass_side, 0) * L2 + min(pass_side, 0) * L3", MP: -L1, MN: +L1, HP: 0, HN: 0}
 
   - name: Table 3 (E level, enhanced)
     output: steering
@@ -145,9 +157,9 @@ tables:
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
       - when: {d_boundary: [F, M]}
-        cells: {Z: "side(theta_fault - theta_obs) * L3E", SP: -L2E, SN: +L2E, MP: -L1E, MN: +L1E, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3E", SP: "min(pass_side, 0) * L2E + max(pass_side, 0) * L3E", SN: "max(pass_side, 0) * L2E + min(pass_side, 0) * L3E", MP: -L1E, MN: +L1E, HP: 0, HN: 0}
       - when: {d_boundary: [N, VN]}
-        cells: {Z: "side(-theta_boundary) * L3E", SP: -L2E, SN: +L2E, MP: -L1E, MN: +L1E, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3E", SP: "min(pass_side, 0) * L2E + max(pass_side, 0) * L3E", SN: "max(pass_side, 0) * L2E + min(pass_side, 0) * L3E", MP: -L1E, MN: +L1E, HP: 0, HN: 0}
 
   # ---- traction ---------------------------------------------------------------------
   # The paper's row "VN, S/M" is written as two rows (one per label, same cells) so that
@@ -188,18 +200,18 @@ tables:
 # obstacle, less the farther it is off-axis; nothing when Safe; traction lowest for an
 # obstacle dead ahead and an Emergency breach.
 surfaces:
-  - name: Tables 3 and E-level steering over obstacle bearing and breached level (far from equipment)
+  - name: Tables 3 and E-level steering over obstacle bearing and breached level (far from equipment, passing on the left)
     output: steering
     x: theta_obs
     y: breached
-    fixed: {d_boundary: 1.0, delta_theta: 120.0, theta_fault: 10.0, theta_boundary: 90.0}
-  - name: Table 3 steering over obstacle bearing and boundary distance (equipment on the left)
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0}
+  - name: Table 3 steering over obstacle bearing and boundary distance (passing on the left)
     output: steering
     x: theta_obs
     y: d_boundary
-    fixed: {breached: 0.6, delta_theta: 120.0, theta_fault: 10.0, theta_boundary: 90.0}
+    fixed: {breached: 0.6, delta_theta: 120.0, pass_side: 1.0}
   - name: Tables 4 and E-level traction over obstacle bearing and breached level
     output: traction
     x: theta_obs
     y: breached
-    fixed: {d_boundary: 1.0, delta_theta: 120.0, theta_fault: 10.0, theta_boundary: 90.0}
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0}

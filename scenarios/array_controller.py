@@ -112,6 +112,7 @@ class ArrayController:
         self.mode = np.full(n_robots, NAV)
         self.since = np.full(n_robots, np.nan)
         self.sides = np.zeros((n_robots, n_obstacles), dtype=np.int8)
+        self.pass_sides = np.zeros((n_robots, n_obstacles), dtype=np.int8)  # still obstacles' (0: none)
 
     def decide(self, p: Sensed) -> tuple[np.ndarray, np.ndarray, Decisions]:
         """Commanded acceleration and wheel angle (rad), and the decisions behind them."""
@@ -128,6 +129,7 @@ class ArrayController:
         mode = self._switch(p, priority, necessity, o["moving"][rows, slot])
         chosen = {k: o[k][rows, slot] for k in ("breached", "theta_obs", "theta_obs_v")}
         chosen["theta_dodge"] = o["dodge"][rows, slot]
+        chosen["pass_side"] = self._pass_side(p, nav, o, slot, mode == STATIC)
         steering, traction = np.zeros(n), np.zeros(n)
         for code, role in ((NAV, "navigation"), (STATIC, "static_avoidance"), (DYNAMIC, "dynamic_avoidance")):
             mine = np.flatnonzero(mode == code)
@@ -233,6 +235,24 @@ class ArrayController:
         self.sides[p.rows[r], m] = np.where(still, np.where(committed != 0, committed, 1), side)
         return dodge
 
+    def _pass_side(self, p: Sensed, nav: dict[str, np.ndarray], o: dict[str, np.ndarray], slot: np.ndarray,
+                   avoiding: np.ndarray) -> np.ndarray:
+        """:meth:`HierarchicalController._pass_side` for the robots avoiding a still obstacle:
+        the side committed, else chosen now by the one-robot function (few robots choose in a step)."""
+        side = self.pass_sides[p.rows, slot].astype(float)
+        for k in np.flatnonzero(avoiding & (side == 0)):
+            walls = [(float(d), math.degrees(float(b))) for d, b in zip(p.wall_distance[k], p.wall_bearing[k])
+                     if math.isfinite(d)]
+            m = int(slot[k])
+            chosen = pre.static_pass_side(float(o["theta_obs"][k, m]), float(nav["theta_fault"][k]),
+                                          float(p.centre_distance[k, m]), float(p.obstacle_radius[k, m]), walls,
+                                          half_width_m=float(p.footprint_width[k]) / 2.0,
+                                          half_length_m=float(p.footprint_length[k]) / 2.0,
+                                          protection_margin_m=self.h.spec.equipment.protection_margin_m)
+            self.pass_sides[p.rows[k], m] = chosen
+            side[k] = chosen
+        return np.where(avoiding, side, 0.0)
+
     def _choose(self, o: dict[str, np.ndarray], p: Sensed) -> tuple[np.ndarray, np.ndarray]:
         """The priority obstacle (most urgent; ties: smaller breached level, then name) and
         the necessity of avoiding it."""
@@ -265,6 +285,7 @@ class ArrayController:
         self.mode[rows] = np.where(change, wanted, mode)
         self.since[rows] = np.where(change | fresh, p.t, since)
         self.sides[rows[change & (wanted == NAV)]] = 0  # back in navigation: the sides are chosen afresh
+        self.pass_sides[rows[change & (wanted == NAV)]] = 0
         return self.mode[rows]
 
     def _run(self, role: str, values: dict[str, np.ndarray], n: int) -> dict[str, np.ndarray]:

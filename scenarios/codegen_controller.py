@@ -40,7 +40,7 @@ MODES = ("NAVIGATION", "AVOID_STATIC", "AVOID_DYNAMIC")  # controller.py NAVIGAT
 # Every value the controller computes for a rule file (controller.py builds them as dicts).
 VALUES = tuple(f"I_{m}" for m in MICROPHONES) + (
     "theta_fault", "theta_boundary", "delta_theta", "d_boundary", "breached", "theta_obs", "theta_obs_v", "theta_dodge",
-    "trend", "block", "steering_in", "traction_in")
+    "pass_side", "trend", "block", "steering_in", "traction_in")
 
 
 class ControllerCodegenError(RuntimeError):
@@ -178,7 +178,8 @@ class _Writer:
              " * (what on_no_rule_fired: hold keeps). */")
         code.open("typedef struct")
         code(f"{R} r_safe_static;", f"int mode;", f"int has_since;", f"{R} since;",
-             f"signed char dodge_side[{P}_MAX_OBSTACLES];", *[f"{p}_{role}_outputs {role};" for role in ROLES])
+             f"signed char dodge_side[{P}_MAX_OBSTACLES];",
+             f"signed char pass_side[{P}_MAX_OBSTACLES];  /* still obstacles' side to pass on (by id; 0: none) */", *[f"{p}_{role}_outputs {role};" for role in ROLES])
         code.close(f" {p}_state;")("")
         code(f"/* Return codes: 0, {P}_ERR_TOO_MANY_OBSTACLES, {P}_ERR_OBSTACLE_ID (an id out of range or twice),",
              f" * {P}_ERR_TOO_MANY_WALLS, or a rule file's code with its role number",
@@ -197,7 +198,7 @@ class _Writer:
         p, R = self.p, self.R
         code = Code()
         code.extend(block_comment([f"{self.h.spec.name}: the hierarchical controller (see {p}.h)."]))
-        used = ("atan2", "fmod", "sqrt", "exp", "cos", "sin", "fabs", "rint", "copysign") + (
+        used = ("atan2", "fmod", "sqrt", "exp", "cos", "sin", "asin", "fabs", "rint", "copysign") + (
             ("hypot",) if self.n.precision == "float" else ("frexp", "ldexp"))
         code(f'#include "{p}.h"', f"#include <math.h>  /* {', '.join(self.n.math(f) for f in used)} */", "")
         code.extend(self._constants())
@@ -238,7 +239,12 @@ class _Writer:
                 ("SENSOR_ERROR_M", s.sensor_error_m, "safety_boundary.sensor_error_m"),
                 ("K_S", s.k_s, "safety_boundary.k_s"),
                 ("BEARING_BLEND_M", eq.bearing_blend_m, "equipment.bearing_blend_m (theta_boundary across corners)"),
-                ("NO_OBSTACLE_BEARING_DEG", 180.0, "equipment_protection's theta_obs in navigation")]
+                ("NO_OBSTACLE_BEARING_DEG", 180.0, "equipment_protection's theta_obs in navigation"),
+                ("PROTECTION_MARGIN_M", eq.protection_margin_m, "equipment.protection_margin_m (static_pass_side)"),
+                ("PASS_CLEARANCE_M", preprocessing.PASS_CLEARANCE_M, "preprocessing.PASS_CLEARANCE_M"),
+                ("PASS_FAULT_CLEAR_DEG", preprocessing.PASS_FAULT_CLEAR_DEG, "preprocessing.PASS_FAULT_CLEAR_DEG"),
+                ("PASS_TIE_DEG", preprocessing.PASS_TIE_DEG, "preprocessing.PASS_TIE_DEG"),
+                ("PASS_TURN_RADIUS_M", preprocessing.PASS_TURN_RADIUS_M, "preprocessing.PASS_TURN_RADIUS_M")]
         lines = [f"/* From {ascii_text(self.h.source.name)}. */"]
         lines += [f"#define {P}_{name} {lit(value)}  /* {note} */" for name, value, note in rows]
         flags = [("D_OBS_IS_CLEARANCE", s.distance == "clearance", f"safety_boundary.distance: {s.distance}"),
@@ -343,6 +349,18 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
     return code;
 }
 
+/* _pass_side: the side to pass the avoided still obstacle on, chosen once (by id) and kept */
+static {R} {p}ctl_pass_side({p}state *s, const {p}perception *p, const {p}obstacle *o, const {p}assessment *a,
+                           const {p}values *nav)
+{
+    if (!s->pass_side[o->id]) {
+        s->pass_side[o->id] = (signed char){p}static_pass_side(a->theta_obs, nav->theta_fault, o->centre_distance,
+                                                              o->radius, p->wall, p->n_walls, p->width / {L:2},
+                                                              p->length / {L:2}, {P}_PROTECTION_MARGIN_M);
+    }
+    return ({R})s->pass_side[o->id];
+}
+
 /* priority_of: the most urgent obstacle; ties: the smaller breached level, then the id */
 static int {p}ctl_priority_of(const {p}assessment *a, const {p}obstacle *o, int n)
 {
@@ -372,7 +390,7 @@ static int {p}ctl_switch({p}state *s, {R} t, {R} necessity, const {p}assessment 
         s->since = t;
         s->has_since = 1;
         if (wanted == {P}_NAVIGATION) {
-            for (k = 0; k < {P}_MAX_OBSTACLES; k++) s->dodge_side[k] = 0;
+            for (k = 0; k < {P}_MAX_OBSTACLES; k++) s->dodge_side[k] = s->pass_side[k] = 0;
         }
     } else if (!s->has_since) {
         s->since = t;
@@ -400,7 +418,7 @@ void {p}init({p}state *s)
     s->mode = {P}_NAVIGATION;
     s->has_since = 0;
     s->since = {L:0};
-    for (k = 0; k < {P}_MAX_OBSTACLES; k++) s->dodge_side[k] = 0;
+    for (k = 0; k < {P}_MAX_OBSTACLES; k++) s->dodge_side[k] = s->pass_side[k] = 0;
 """ + "".join(f"    {{p}}{role}_reset(&s->{role});\n" for role in ROLES) + """}
 
 unsigned {p}state_size(void) { return (unsigned)sizeof({p}state); }
@@ -444,11 +462,13 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
         values.theta_obs = priority->theta_obs;
         values.theta_obs_v = priority->theta_obs_v;
         values.theta_dodge = priority->dodge;
+        values.pass_side = {L:0};
         if (mode == {P}_AVOID_DYNAMIC) {
             code = {p}run_dynamic_avoidance(s, &values);
             steering = s->dynamic_avoidance.steering;
             traction = s->dynamic_avoidance.traction;
         } else {
+            values.pass_side = {p}ctl_pass_side(s, p, &p->obstacle[d->priority], priority, &nav);
             code = {p}run_static_avoidance(s, &values);
             steering = s->static_avoidance.steering;
             traction = s->static_avoidance.traction;

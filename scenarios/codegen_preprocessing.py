@@ -189,6 +189,53 @@ static {R} {p}dodge_direction_deg({R} rx, {R} ry, {R} obs_vx, {R} obs_vy, {R} in
     }
     return by_side[*side == 1 ? 0 : 1];
 }""",
+    "_can_cross": """\
+/* Whether a turn toward side at PASS_TURN_RADIUS_M keeps the footprint PASS_CLEARANCE_M off the
+ * obstacle: its outermost corner sweeps hypot(R + w/2, l/2) about the turn's centre (0, side R). */
+static int {p}can_cross({R} theta_obs_deg, {R} centre_distance_m, {R} radius_m, int side, {R} half_width_m,
+                        {R} half_length_m)
+{
+    {R} x = centre_distance_m * {m:cos}({p}radians(theta_obs_deg));
+    {R} y = centre_distance_m * {m:sin}({p}radians(theta_obs_deg));
+    {R} swept = {p}pyhypot({P}_PASS_TURN_RADIUS_M + half_width_m, half_length_m);
+    return {p}pyhypot(x, y - side * {P}_PASS_TURN_RADIUS_M) >= swept + radius_m + {P}_PASS_CLEARANCE_M;
+}""",
+    "static_pass_side": """\
+/* Which side of a still obstacle to pass it on: +1 its left, -1 its right. In order: the natural
+ * side (away from its bearing) when the fault's direction lies beyond the obstacle on that side,
+ * clear of it; the only open side when an equipment wall closes the other (the gap between obstacle
+ * and wall narrower than margin + w/2 + clearance) and, across the obstacle's front, a turn that
+ * way clears it (can_cross); the natural side when the obstacle is
+ * PASS_TIE_DEG or more off the heading; else the fault's side of the obstacle (0: left). */
+static int {p}static_pass_side({R} theta_obs_deg, {R} theta_fault_deg, {R} centre_distance_m, {R} radius_m,
+                               const {p}wall *walls, int n_walls, {R} half_width_m, {R} half_length_m,
+                               {R} protection_margin_m)
+{
+    int natural = theta_obs_deg >= {L:0} ? -1 : 1, fault = theta_fault_deg - theta_obs_deg >= {L:0} ? 1 : -1;
+    int closed_left = 0, closed_right = 0, open_side, k;
+    {R} block = {p}wrap_deg(theta_fault_deg - theta_obs_deg), needed, across, gap, bearing;
+    {R} reach = (radius_m + half_width_m + {P}_PASS_CLEARANCE_M) / {p}pymax(centre_distance_m, {L:1e-09});
+    {R} half_angle = {p}degrees({m:asin}({p}pymin({L:1}, reach)));
+    if (fault == natural && {m:fabs}(block) >= half_angle + {P}_PASS_FAULT_CLEAR_DEG) return natural;
+    needed = protection_margin_m + half_width_m + {P}_PASS_CLEARANCE_M;
+    for (k = 0; k < n_walls; k++) {
+        bearing = {p}degrees(walls[k].bearing);
+        across = {m:sin}({p}radians(bearing - theta_obs_deg));
+        gap = walls[k].distance - centre_distance_m * {m:cos}({p}radians(theta_obs_deg - bearing)) - radius_m;
+        if ({m:fabs}(across) > {L:0.5} && gap < needed) {
+            if (across > {L:0}) closed_left = 1; else closed_right = 1;
+        }
+    }
+    if (closed_left != closed_right) {
+        open_side = closed_left ? -1 : 1;
+        if (open_side == natural
+            || {p}can_cross(theta_obs_deg, centre_distance_m, radius_m, open_side, half_width_m, half_length_m)) {
+            return open_side;
+        }
+    }
+    if ({m:fabs}(theta_obs_deg) >= {P}_PASS_TIE_DEG) return natural;
+    return fault;
+}""",
 }
 
 # What the formulas stand on (Python's float %, math.degrees and math.radians).

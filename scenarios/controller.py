@@ -89,6 +89,9 @@ class HierarchicalController:
         # (+1: the path on the robot's right): kept while avoiding, so that a tie, decided
         # once, is not decided again every step (preprocessing.dodge_direction_deg).
         self._dodge_sides: dict[str, int] = {}
+        # The side of each still obstacle the robot has chosen to pass it on (+1: its left),
+        # kept while avoiding for the same reason (preprocessing.static_pass_side).
+        self._pass_sides: dict[str, int] = {}
 
     # -- the pieces ----------------------------------------------------------------
     def fault_azimuth_deg(self, p: Perception) -> float:
@@ -164,7 +167,8 @@ class HierarchicalController:
             out = self._run("navigation", nav)
         else:
             values = dict(nav, breached=priority.breached, theta_obs=priority.theta_obs,
-                          theta_obs_v=priority.theta_obs_v, theta_dodge=priority.dodge)
+                          theta_obs_v=priority.theta_obs_v, theta_dodge=priority.dodge,
+                          pass_side=self._pass_side(p, priority, nav) if mode == AVOID_STATIC else 0.0)
             out = self._run("dynamic_avoidance" if mode == AVOID_DYNAMIC else "static_avoidance", values)
         guarded = self._run("equipment_protection", dict(nav, steering_in=out["steering"], traction_in=out["traction"],
                                                          theta_obs=180.0 if mode == NAVIGATION else priority.theta_obs))
@@ -184,6 +188,18 @@ class HierarchicalController:
         )
         return Command(acceleration=traction, steering=math.radians(steering)), decision
 
+    def _pass_side(self, p: Perception, priority: ObstacleAssessment, nav: dict[str, float]) -> float:
+        """static_avoidance's pass_side for the avoided still obstacle: chosen once, then kept."""
+        side = self._pass_sides.get(priority.name)
+        if side is None:
+            o = next(o for o in p.obstacles if o.name == priority.name)
+            walls = [(w.distance, math.degrees(w.bearing)) for w in p.equipment.walls]
+            side = pre.static_pass_side(priority.theta_obs, nav["theta_fault"], o.centre_distance, o.radius, walls,
+                                        half_width_m=p.footprint[1] / 2.0, half_length_m=p.footprint[0] / 2.0,
+                                        protection_margin_m=self.h.spec.equipment.protection_margin_m)
+            self._pass_sides[priority.name] = side
+        return float(side)
+
     def _switch(self, t: float, necessity: float, priority: ObstacleAssessment | None) -> str:
         """The mode for this step: T_avoid to enter avoidance, release_threshold to leave it,
         and no change before min_dwell_s in the current mode (switching block of the hierarchy)."""
@@ -198,6 +214,7 @@ class HierarchicalController:
             self._mode, self._since = wanted, t
             if wanted == NAVIGATION:
                 self._dodge_sides.clear()
+                self._pass_sides.clear()
         elif self._since is None:
             self._since = t
         return self._mode

@@ -38,7 +38,8 @@ SUPPLIED: dict[str, set[str]] = {
     "fault_azimuth": {"I_" + m for m in
                       ("F SL ML BL L BBL BML BSL B BSR BMR BBR R BR MR SR".split())},
     "navigation": {"theta_fault", "delta_theta", "d_boundary", "theta_boundary"},
-    "static_avoidance": {"breached", "theta_obs", "d_boundary", "delta_theta", "theta_fault", "theta_boundary"},
+    "static_avoidance": {"breached", "theta_obs", "d_boundary", "delta_theta", "theta_fault", "theta_boundary",
+                         "pass_side"},  # issue 10: +1/-1, the side to pass the obstacle on (preprocessing.static_pass_side)
     "dynamic_avoidance": {"breached", "theta_obs", "theta_obs_v", "theta_dodge", "d_boundary", "delta_theta",
                           "theta_fault", "theta_boundary"},
     "necessity": {"breached", "trend", "block"},

@@ -216,3 +216,77 @@ def _dodge_preference(direction_deg: float, theta_fault_deg: float, theta_bounda
     toward_fault = math.copysign(1.0, direction_deg) * math.copysign(1.0, theta_fault_deg) if abs(theta_fault_deg) > 1.0 else 0.0
     left = 1.0 if direction_deg >= 0.0 else 0.0
     return (round(away_from_wall / 45.0), round(forward, 6) > 0.05, toward_fault, left)
+
+
+# -- static avoidance: which side of a still obstacle to pass ------------------------------
+PASS_CLEARANCE_M = 0.05      # the clean-success clearance to obstacle and equipment
+PASS_FAULT_CLEAR_DEG = 10.0  # the fault line must miss the obstacle by this much more than its half-width
+PASS_TIE_DEG = 5.0           # an obstacle within this of dead ahead has no "natural" side
+PASS_TURN_RADIUS_M = 0.6     # the centre of mass's turn at the avoidance's L3 (0.25 m / tan 24 deg = 0.56 m) and the steering's lag
+
+
+def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distance_m: float, radius_m: float,
+                     walls: list[tuple[float, float]], *, half_width_m: float, half_length_m: float,
+                     protection_margin_m: float) -> int:
+    """Which side of a still obstacle to pass it on: +1 its left (turn left), −1 its right.
+
+    Issue 10 (failure mode 4 and static-3), our design; the paper's Table 3 Z column uses
+    sgn(θ_fault) far from equipment and −sgn(θ_boundary) near it, two opposite-signed rows
+    that a T–S weighted mean averages to no steering at all between them. One side, in
+    this order:
+
+    1. The natural side (away from the obstacle's bearing: the smaller turn) when the
+       fault's direction lies beyond the obstacle on that side, clear of it by its angular
+       half-width asin((r + w/2 + 5 cm) / D) plus ``PASS_FAULT_CLEAR_DEG``: the robot is
+       then not passing the obstacle but heading beside it to the fault, whatever lies
+       beyond (static-3: the pillar touching the wall past the fault).
+    2. The only open side, when the other is closed and the robot can still get round to
+       it: a side is closed when an equipment wall lies on it (its direction more than 30°
+       off the line of sight to the obstacle) nearer to the obstacle's surface than the
+       robot needs to pass between them outside the protection boundary (margin + w/2 +
+       5 cm). Failure mode 4: the paper's "steer away from the obstacle" squeezed the robot
+       into that gap. When the open side is across the obstacle's front, it is taken only
+       if a turn that way at ``PASS_TURN_RADIUS_M`` sweeps the footprint past the obstacle
+       with 5 cm to spare; else the natural side (a stall at the wall, not a contact: a
+       generated world, seed 1000 no. 73, hit its obstacle crossing too late).
+    3. The natural side, unless the obstacle is within ``PASS_TIE_DEG`` of dead ahead.
+    4. The fault's side of the obstacle, sgn(θ_fault − θ_obs) with 0 read as left (the
+       paper's Z cell, written relative to the obstacle so that turning does not flip it).
+
+    ``walls`` are (distance m, bearing deg) of each equipment wall's nearest point, as for
+    :func:`equipment_bearing_deg`. The controller keeps the side chosen until the robot is
+    back in navigation, so that the obstacle's bearing swinging across 0 does not flip it.
+    """
+    natural = -1 if theta_obs_deg >= 0.0 else 1
+    fault = 1 if theta_fault_deg - theta_obs_deg >= 0.0 else -1
+    block = wrap_deg(theta_fault_deg - theta_obs_deg)
+    reach = (radius_m + half_width_m + PASS_CLEARANCE_M) / max(centre_distance_m, 1e-9)
+    half_angle = math.degrees(math.asin(min(1.0, reach)))
+    if fault == natural and abs(block) >= half_angle + PASS_FAULT_CLEAR_DEG:
+        return natural
+    needed = protection_margin_m + half_width_m + PASS_CLEARANCE_M
+    closed = {1: False, -1: False}
+    for distance, bearing in walls:
+        across = math.sin(math.radians(bearing - theta_obs_deg))
+        gap = distance - centre_distance_m * math.cos(math.radians(theta_obs_deg - bearing)) - radius_m
+        if abs(across) > 0.5 and gap < needed:
+            closed[1 if across > 0.0 else -1] = True
+    if closed[1] != closed[-1]:
+        open_side = -1 if closed[1] else 1
+        if open_side == natural or _can_cross(theta_obs_deg, centre_distance_m, radius_m, open_side,
+                                              half_width_m, half_length_m):
+            return open_side
+    if abs(theta_obs_deg) >= PASS_TIE_DEG:
+        return natural
+    return fault
+
+
+def _can_cross(theta_obs_deg: float, centre_distance_m: float, radius_m: float, side: int,
+               half_width_m: float, half_length_m: float) -> bool:
+    """Whether a turn toward ``side`` at PASS_TURN_RADIUS_M keeps the footprint 5 cm off the
+    obstacle: the footprint's outermost corner sweeps a circle of radius
+    hypot(R + w/2, l/2) about the turn's centre (robot frame (0, side·R))."""
+    x = centre_distance_m * math.cos(math.radians(theta_obs_deg))
+    y = centre_distance_m * math.sin(math.radians(theta_obs_deg))
+    swept = math.hypot(PASS_TURN_RADIUS_M + half_width_m, half_length_m)
+    return math.hypot(x, y - side * PASS_TURN_RADIUS_M) >= swept + radius_m + PASS_CLEARANCE_M
