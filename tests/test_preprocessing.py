@@ -183,3 +183,55 @@ def test_dodge_goes_to_the_robots_own_side_of_an_overtaking_obstacles_path():
     """Failure mode 6: an obstacle overtaking from behind-left: the way out is to the right."""
     dodge, _ = _dodge((0.4, 1.0), (0.0, 0.2), go_clear=-0.1, stop_clear=-0.1)   # obstacle 0.4 m left, 1 m behind
     assert -135.0 < dodge < -45.0
+
+
+# -- static_pass_side (issue 10: which side of a still obstacle to pass) --------------------
+ROBOT = {"half_width_m": 0.095, "half_length_m": 0.2145, "protection_margin_m": 0.3}
+
+
+def pass_side(theta_obs, theta_fault, distance=1.0, radius=0.2, walls=()):
+    return pre.static_pass_side(theta_obs, theta_fault, distance, radius, list(walls), **ROBOT)
+
+
+def test_pass_side_is_away_from_an_off_axis_obstacle_without_walls():
+    assert pass_side(10.0, 40.0) == -1      # obstacle left: pass on its right, even with the fault beyond it
+    assert pass_side(-10.0, -40.0) == 1
+
+
+def test_pass_side_dead_ahead_goes_to_the_faults_side_left_on_a_tie():
+    assert pass_side(2.0, 30.0) == 1
+    assert pass_side(-2.0, -30.0) == -1
+    assert pass_side(0.0, 0.0) == 1         # the paper's head-on tie (Section 6.3)
+
+
+def test_pass_side_does_not_flip_as_the_robot_turns():
+    """Turning shifts theta_obs and theta_fault alike: the fault's side of the obstacle stays."""
+    for turn in np.linspace(-4.0, 4.0, 17):
+        assert pass_side(-1.0 - turn, 2.0 - turn) == 1
+
+
+def wall_beside(gap, theta_obs, distance=1.0, radius=0.2, bearing=90.0):
+    """An equipment wall at ``bearing`` whose line lies ``gap`` beyond the obstacle's surface."""
+    return (gap + radius + distance * math.cos(math.radians(theta_obs - bearing)), bearing)
+
+
+def test_pass_side_avoids_the_gap_to_a_wall_too_narrow_to_pass():
+    """Failure mode 4: an obstacle slightly right with the fault behind it, a wall on the left
+    0.35 m beyond it (less than margin + w/2 + 5 cm = 0.445 m): pass on its right."""
+    assert pass_side(-8.0, -5.0, walls=[wall_beside(0.35, -8.0)]) == -1
+    assert pass_side(-8.0, -5.0, walls=[wall_beside(0.50, -8.0)]) == 1     # wide enough: the natural side
+    assert pass_side(-8.0, -5.0, walls=[wall_beside(0.35, -8.0), wall_beside(0.35, -8.0, bearing=-90.0)]) == 1
+
+
+def test_pass_side_does_not_cross_an_obstacles_front_it_cannot_turn_past():
+    """The open side across a near obstacle's front is not taken when the turn cannot clear it."""
+    assert pass_side(-35.0, -30.0, distance=0.6, walls=[wall_beside(0.1, -35.0, 0.6)]) == 1    # near: natural
+    assert pass_side(-35.0, -30.0, distance=2.0, walls=[wall_beside(0.1, -35.0, 2.0)]) == -1   # far: it can cross
+
+
+def test_pass_side_heads_to_a_fault_clear_of_the_obstacle_whatever_lies_beyond():
+    """static-3: the fault's direction misses the obstacle by more than its half-width and a
+    margin on the natural side: go that way, even though the wall closes the gap beyond."""
+    wall = wall_beside(0.31, -4.0, 0.94, bearing=83.0)
+    assert pass_side(-4.0, 33.5, distance=0.94, walls=[wall]) == 1
+    assert pass_side(-4.0, 15.0, distance=0.94, walls=[wall]) == -1   # fault behind the pillar: not through the gap

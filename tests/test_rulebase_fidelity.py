@@ -289,19 +289,44 @@ def test_navigation_fault_behind_turns_away_from_equipment_within_reach(systems)
 # ---------------------------------------------------------------------------------------
 # Tables 3 and 4: static avoidance (S, PC, E levels)
 # ---------------------------------------------------------------------------------------
+def _paper_pass_sides(d, col, tf, tb):
+    """Departure (issue 10): the sign of the Z, SP and SN cells is the controller's pass_side
+    (scenarios/preprocessing.py static_pass_side). The paper's cell is what the file gives
+    when pass_side is the paper's sign for that cell: Z sgn(theta_fault) in rows F/M,
+    -sgn(theta_boundary) in N/VN; SP -1, SN +1 (away from the obstacle). The other columns
+    do not read it: both signs."""
+    if col == "Z":
+        return [math.copysign(1.0, tf) if d in ("F", "M") else -math.copysign(1.0, tb)]
+    return {"SP": [-1.0], "SN": [1.0]}.get(col, [1.0, -1.0])
+
+
 def _static_points(fis, breached_label, cell_of, output):
     points, expected, where = [], [], []
     for d, dt, col, (tf, tb) in itertools.product(T.D_BOUNDARY, T.DELTA, T.THETA7, SIGNALS):
         cell, enhanced = cell_of(d, dt, col)
-        points.append({"breached": centre(fis, "breached", breached_label),
-                       "theta_obs": centre(fis, "theta_obs", col),
-                       "d_boundary": centre(fis, "d_boundary", d),
-                       "delta_theta": centre(fis, "delta_theta", dt),
-                       "theta_fault": tf, "theta_boundary": tb})
-        expected.append(level(fis, cell, tf, tb, enhanced))
-        where.append(f"breached={breached_label}, d_boundary={d}, delta_theta={dt}, theta_obs={col}, "
-                     f"theta_fault={tf:g}, theta_boundary={tb:g}")
+        for side in _paper_pass_sides(d, col, tf, tb):
+            points.append({"breached": centre(fis, "breached", breached_label),
+                           "theta_obs": centre(fis, "theta_obs", col),
+                           "d_boundary": centre(fis, "d_boundary", d),
+                           "delta_theta": centre(fis, "delta_theta", dt),
+                           "pass_side": side})
+            expected.append(level(fis, cell, tf, tb, enhanced))
+            where.append(f"breached={breached_label}, d_boundary={d}, delta_theta={dt}, theta_obs={col}, "
+                         f"theta_fault={tf:g}, theta_boundary={tb:g}, pass_side={side:g}")
     check(fis, output, points, expected, where)
+
+
+@pytest.mark.parametrize("breached", ["PC", "E"])
+def test_static_crossing_an_obstacles_front_turns_at_l3(systems, breached):
+    """Departure (issue 10): passing an SP/SN obstacle on the side of its bearing (pass_side
+    chosen so by a wall that closes the other side) takes the hardest avoidance turn, L3."""
+    fis = systems["static_avoidance"]
+    e = "E" if breached == "E" else ""
+    for col, side in (("SP", 1.0), ("SN", -1.0)):
+        for d in T.D_BOUNDARY:
+            out = fis.evaluate({"breached": centre(fis, "breached", breached), "theta_obs": centre(fis, "theta_obs", col),
+                                "d_boundary": centre(fis, "d_boundary", d), "delta_theta": 90.0, "pass_side": side})
+            assert out["steering"] == pytest.approx(side * fis.constants["L3" + e]), (col, d)
 
 
 def _table3_cell(d, col):
@@ -388,16 +413,17 @@ def test_dynamic_s_level(systems):
     assert np.allclose(out["steering"], 0.0) and np.allclose(out["traction"], fis.constants["P5"])
 
 
-def test_sign_ties_turn_left(systems):
-    """sgn(0): an obstacle dead ahead with the fault dead ahead (or the equipment dead
-    ahead) must still be avoided; the paper picks a left turn in its head-on case."""
+def test_an_obstacle_dead_ahead_is_avoided_at_l3_on_the_side_chosen(systems):
+    """An obstacle dead ahead is always avoided at L3, on pass_side, near equipment or far.
+    The side, ties included (the paper's left in its head-on case), is settled before the
+    rule file: scenarios/preprocessing.py static_pass_side and dodge_direction_deg
+    (tests/test_preprocessing.py)."""
     stat = systems["static_avoidance"]
-    base = {"breached": centre(stat, "breached", "PC"), "theta_obs": 0.0, "delta_theta": 90.0,
-            "theta_fault": 0.0, "theta_boundary": 0.0}
-    assert stat.evaluate(dict(base, d_boundary=1.0))["steering"] == pytest.approx(stat.constants["L3"])
-    assert stat.evaluate(dict(base, d_boundary=0.0))["steering"] == pytest.approx(stat.constants["L3"])
-    # a moving obstacle's tie (the robot in its path) is settled before the rule file, in
-    # scenarios/preprocessing.py dodge_direction_deg (tests/test_preprocessing.py)
+    base = {"breached": centre(stat, "breached", "PC"), "theta_obs": 0.0, "delta_theta": 90.0}
+    for d in (1.0, 0.0):
+        for side in (1.0, -1.0):
+            assert stat.evaluate(dict(base, d_boundary=d, pass_side=side))["steering"] == \
+                pytest.approx(side * stat.constants["L3"])
 
 
 # ---------------------------------------------------------------------------------------
@@ -549,14 +575,16 @@ def test_cli_validates_every_rule_file():
     assert result.exit_code == 0, result.output
 
 
-def test_obstacle_ahead_side_does_not_flip_as_the_robot_turns(systems):
-    """Z-column "steer toward the fault": written relative to the obstacle, so turning the
-    robot (which shifts theta_fault and theta_obs alike) cannot flip the sign (chatter).
-    With the paper's literal sgn(theta_fault) it flips as soon as theta_fault crosses 0."""
+def test_the_forward_sector_never_averages_to_no_turn(systems):
+    """Issue 10: with one pass_side for Z, SP and SN the steering over the whole forward
+    sector (|theta_obs| < 30) has that side's sign and at least L2, at every boundary
+    distance. The paper's cells averaged to ~0 between rows N and M (static-3 hit its
+    pillar) and between Z and SP/SN (a generated world hit its obstacle)."""
     stat = systems["static_avoidance"]
-    turns = np.linspace(-8.0, 8.0, 33)       # robot heading changes, deg
-    fault, obstacle = 2.0, -1.0              # fault 3 deg left of the obstacle, both ahead
-    s = stat.evaluate({"breached": np.full_like(turns, centre(stat, "breached", "PC")),
-                       "theta_obs": obstacle - turns, "theta_fault": fault - turns, "d_boundary": 1.0,
-                       "delta_theta": 120.0, "theta_boundary": 90.0})["steering"]
-    assert np.all(s > 0), s
+    obs, d = np.meshgrid(np.linspace(-29.0, 29.0, 59), np.linspace(0.0, 1.0, 41))
+    obs, d = obs.ravel(), d.ravel()
+    for side in (1.0, -1.0):
+        s = stat.evaluate({"breached": np.full_like(obs, centre(stat, "breached", "PC")), "theta_obs": obs,
+                           "d_boundary": d, "delta_theta": np.full_like(obs, 120.0),
+                           "pass_side": np.full_like(obs, side)})["steering"]
+        assert np.all(side * s >= stat.constants["L2"] - TOL), s

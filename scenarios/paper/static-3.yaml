@@ -7,11 +7,22 @@ description: >-
   Start heading 70 deg (our choice; the paper gives none): facing straight up (90 deg),
   Table 1's suppressed steering ("delta_theta Large") lets the robot meet the protection
   boundary at a shallow angle and creep into the left wall; from 50-75 deg it arrives.
-  Known miss: the robot still enters static avoidance near the fault. Any stop within
-  30 cm of the fault lies inside the circle through fault and pillar where the block
-  angle exceeds 45 deg, at a breached level below Safe, so Table 8 gives necessity
-  0.52-0.56 > T_avoid; no value-only tuning found that keeps static-2 (which needs
-  avoidance from ~0.6 m) and static-3 both right (README, "Reproducing the paper").
+  Expectation (issue 10, a decision): the paper says the necessity "remains low" and
+  the robot "maintains navigation mode". With its own Table 8 that cannot hold here for
+  our safety radius: every stop within 30 cm of the fault has the pillar inside the E
+  level (clearance < 0.3 R_safe_sta = 0.15 m) and in the robot's front half (static trend
+  Approach), and E + Approach is at least High (0.67) whatever the block. Measured with
+  avoidance switched off (--set hierarchy.switching.avoid_threshold=1.0): the robot
+  arrives in navigation (18.7 cm, pillar 13.7 cm), but the necessity is 0.52 at 28 s
+  (pillar dead ahead, 0.56 m, block 36 deg) and 0.60-0.67 from 32 s to the stop. The
+  paper's narrative fits Table 8 only with a safety radius below about 0.23 m, under half
+  the 0.50 m static-2 needs (its pillar dead ahead must be avoided from ~0.6 m); we keep
+  the radius and Table 8 and change the expectation. What the figure shows, and what we
+  check: the robot stops by the left wall within 30 cm of the fault, touching nothing,
+  and the avoidance it enters turns it LEFT, toward the fault (the pillar touches the
+  top wall: nothing to pass on the right). Before issue 10's pass_side the near-wall cell
+  (away from the wall: right) and the far cell (toward the fault: left) averaged to no
+  turn and the robot drove into the pillar.
 seed: 1
 
 world:
@@ -46,4 +57,4 @@ reference:
   source: Mu et al., Sensors 2025, 25(19), 6127, Section 6.2, Figure 29 (static scenario 3)
   min_equipment_clearance_m: 0.076
   final_fault_distance_m: 0.256
-  expect: {never_leaves_navigation: true}
+  expect: {avoids_to: left}   # was never_leaves_navigation: see the description
