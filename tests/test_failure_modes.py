@@ -2,7 +2,7 @@
 the fix, and the behaviour that must hold now (read from the run's metrics and log).
 
 The worlds are in tests/data/failure_modes/ (copies of `fuzzy-diag worlds generate`
-output, seed 1000, the tuning seed); each file's header says what the controller did
+output, seed 1000, the tuning seed; 4: seed 1005); each file's header says what the controller did
 there before issue 10. A property of the protection stage itself is tested on its rule
 file: no combination of the other controllers' outputs can make the robot advance toward
 equipment ahead from inside the protection boundary.
@@ -98,6 +98,20 @@ def test_5_the_robot_does_not_stand_in_a_crossing_obstacles_path():
     result = run_world("5_stops_in_a_crossing_path")
     assert_clean(result)
     assert not result.metrics["obstacle_contact"]
+
+
+def test_4_static_avoidance_does_not_turn_into_the_gap_by_a_wall():
+    """The pillar's right side is closed by the wall (0.40 m gap): the avoidance turns left,
+    passes it and the robot arrives (before the fix: right, stalled at the wall 2.06 m off)."""
+    result = run_world("4_avoids_toward_the_wall")
+    assert_clean(result)
+    first = []
+    for s in result.samples:
+        if s.decision.mode != NAVIGATION:
+            first.append(s.decision.steering_deg)
+        elif first:
+            break
+    assert first and sum(first) > 0.0, "the first avoidance must turn left, away from the closed gap"
 
 
 def test_6_the_robot_does_not_turn_into_an_obstacle_coming_from_its_side():

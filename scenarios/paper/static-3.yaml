@@ -2,8 +2,8 @@ schema_version: 1
 name: static-3
 description: >-
   Static scenario 3 (Fig. 29), positions from the paper: as static-2 with the obstacle at
-  (0.5, 2.8) (r 0.2 m, touching the top wall): it barely blocks the way, so the robot
-  should stay in navigation mode throughout and stop by the left wall near the fault.
+  (0.5, 2.8) (r 0.2 m, touching the top wall): it barely blocks the way; the paper's
+  robot stays in navigation mode throughout and stops by the left wall near the fault.
   Start heading 70 deg (our choice; the paper gives none): facing straight up (90 deg),
   Table 1's suppressed steering ("delta_theta Large") lets the robot meet the protection
   boundary at a shallow angle and creep into the left wall; from 50-75 deg it arrives.
@@ -15,8 +15,8 @@ description: >-
   avoidance switched off (--set hierarchy.switching.avoid_threshold=1.0): the robot
   arrives in navigation (18.7 cm, pillar 13.7 cm), but the necessity is 0.52 at 28 s
   (pillar dead ahead, 0.56 m, block 36 deg) and 0.60-0.67 from 32 s to the stop. The
-  paper's narrative fits Table 8 only with a safety radius below about 0.23 m, under half
-  the 0.50 m static-2 needs (its pillar dead ahead must be avoided from ~0.6 m); we keep
+  paper's narrative fits Table 8 only with a safety radius below about 0.23 m (so that
+  13.7 cm is outside the E level, 0.6 R), under half the 0.50 m static-2 needs (its pillar dead ahead must be avoided from ~0.6 m); we keep
   the radius and Table 8 and change the expectation. What the figure shows, and what we
   check: the robot stops by the left wall within 30 cm of the fault, touching nothing,
   and the avoidance it enters turns it LEFT, toward the fault (the pillar touches the
