@@ -35,6 +35,8 @@ description: >-
   passing across the obstacle's front (pass_side toward its bearing, chosen only when a
   turn that way clears it) they are L3 toward pass_side: the crossing needs the hardest
   turn (at L2 a generated world, seed 1000 no. 73, turned too wide and hit its obstacle);
+  written linearly in pass_side (+-1), e.g. SP (L3 - L2)/2 + pass_side (L3 + L2)/2 = -L2 or
+  +L3, so that exporters without min/max (fuzzylite) read them;
   the Z cell is the paper's sgn(theta_fault) * L3 whenever the fault lies on the natural
   side. MP/MN/HP/HN keep the paper's cells. theta_fault and theta_boundary are no longer
   read here (they enter pass_side).
@@ -147,9 +149,9 @@ tables:
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:   # the paper's two rows now have the same cells (one pass_side for both; see description)
       - when: {d_boundary: [F, M]}
-        cells: {Z: "pass_side * L3", SP: "min(pass_side, 0) * L2 + max(pass_side, 0) * L3", SN: "max(pass_side, 0) * L2 + min(pass_side, 0) * L3", MP: -L1, MN: +L1, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: -L1, MN: +L1, HP: 0, HN: 0}
       - when: {d_boundary: [N, VN]}
-        cells: {Z: "pass_side * L3", SP: "min(pass_side, 0) * L2 + max(pass_side, 0) * L3", SN: "max(pass_side, 0) * L2 + min(pass_side, 0) * L3", MP: -L1, MN: +L1, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: -L1, MN: +L1, HP: 0, HN: 0}
 
   - name: Table 3 (E level, enhanced)
     output: steering
@@ -157,9 +159,9 @@ tables:
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
       - when: {d_boundary: [F, M]}
-        cells: {Z: "pass_side * L3E", SP: "min(pass_side, 0) * L2E + max(pass_side, 0) * L3E", SN: "max(pass_side, 0) * L2E + min(pass_side, 0) * L3E", MP: -L1E, MN: +L1E, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: -L1E, MN: +L1E, HP: 0, HN: 0}
       - when: {d_boundary: [N, VN]}
-        cells: {Z: "pass_side * L3E", SP: "min(pass_side, 0) * L2E + max(pass_side, 0) * L3E", SN: "max(pass_side, 0) * L2E + min(pass_side, 0) * L3E", MP: -L1E, MN: +L1E, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: -L1E, MN: +L1E, HP: 0, HN: 0}
 
   # ---- traction ---------------------------------------------------------------------
   # The paper's row "VN, S/M" is written as two rows (one per label, same cells) so that
