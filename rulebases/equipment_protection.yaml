@@ -172,25 +172,54 @@ rules:
   - if: {d_boundary: Inside, theta_boundary: HeadOn}
     then: {traction: "min(traction_in, N_CAP)"}
     note: "never advance toward the equipment ahead from inside the protection boundary"
+  # Oblique equipment inside the boundary: creep out while turning away from it, else brake.
+  # "Turning away" is either what the active controller asked for (steering_in) or what this
+  # stage itself commands: in navigation, and in avoidance with the obstacle abeam or behind,
+  # with the fault elsewhere (delta_theta L) the steering rules above turn the robot toward
+  # parallel at 22 deg or more away from the equipment (at Steep and Shallow bearings). Issue
+  # 10 (arrive): judged by steering_in alone, a robot that this stage was turning hard away
+  # from the wall was braked because navigation had asked for a mild turn (-5 deg toward a
+  # fault along the wall); it stopped, and a stopped robot cannot turn: 2 of 4 stalls on the
+  # navigation tuning worlds (seed 1000, worlds 29 and 88), stopped 0.5-1.3 m from the fault.
   - if: {d_boundary: Inside, theta_boundary: SteepLeft, steering_in: HardRight}
     then: {traction: "min(traction_in, P_ESCAPE)"}
     note: "equipment steeply front-left, turning hard away from it: creep out"
-  - if: {d_boundary: Inside, theta_boundary: SteepLeft, steering_in: NotHardRight}
+  - if: {d_boundary: Inside, theta_boundary: SteepLeft, steering_in: NotHardRight, theta_obs: Behind, delta_theta: L}
+    then: {traction: "min(traction_in, P_ESCAPE)"}
+    note: "equipment steeply front-left, this stage turning the robot hard away from it: creep out"
+  - if: {d_boundary: Inside, theta_boundary: SteepLeft, steering_in: NotHardRight, theta_obs: Ahead}
+    then: {traction: "min(traction_in, N_CAP)"}
+  - if: {d_boundary: Inside, theta_boundary: SteepLeft, steering_in: NotHardRight, theta_obs: Behind, delta_theta: NotL}
     then: {traction: "min(traction_in, N_CAP)"}
   - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: Right}
     then: {traction: "min(traction_in, P_ESCAPE)"}
     note: "equipment shallowly front-left, turning away from it: creep out"
-  - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight}
+  - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: Behind, delta_theta: L}
+    then: {traction: "min(traction_in, P_ESCAPE)"}
+    note: "equipment shallowly front-left, this stage turning the robot away from it: creep out"
+  - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: Ahead}
+    then: {traction: "min(traction_in, N_CAP)"}
+  - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: Behind, delta_theta: NotL}
     then: {traction: "min(traction_in, N_CAP)"}
   - if: {d_boundary: Inside, theta_boundary: SteepRight, steering_in: HardLeft}
     then: {traction: "min(traction_in, P_ESCAPE)"}
     note: "equipment steeply front-right, turning hard away from it: creep out"
-  - if: {d_boundary: Inside, theta_boundary: SteepRight, steering_in: NotHardLeft}
+  - if: {d_boundary: Inside, theta_boundary: SteepRight, steering_in: NotHardLeft, theta_obs: Behind, delta_theta: L}
+    then: {traction: "min(traction_in, P_ESCAPE)"}
+    note: "equipment steeply front-right, this stage turning the robot hard away from it: creep out"
+  - if: {d_boundary: Inside, theta_boundary: SteepRight, steering_in: NotHardLeft, theta_obs: Ahead}
+    then: {traction: "min(traction_in, N_CAP)"}
+  - if: {d_boundary: Inside, theta_boundary: SteepRight, steering_in: NotHardLeft, theta_obs: Behind, delta_theta: NotL}
     then: {traction: "min(traction_in, N_CAP)"}
   - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: Left}
     then: {traction: "min(traction_in, P_ESCAPE)"}
     note: "equipment shallowly front-right, turning away from it: creep out"
-  - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft}
+  - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: Behind, delta_theta: L}
+    then: {traction: "min(traction_in, P_ESCAPE)"}
+    note: "equipment shallowly front-right, this stage turning the robot away from it: creep out"
+  - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: Ahead}
+    then: {traction: "min(traction_in, N_CAP)"}
+  - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: Behind, delta_theta: NotL}
     then: {traction: "min(traction_in, N_CAP)"}
 
 surfaces:

@@ -61,6 +61,10 @@ constants:
   D_REACH: {value: 0.9, unit: m, note: "a full-lock U-turn (rear-axle radius 0.5 m, outer front corner 0.69 m from the turn centre) sweeps about 1.2 m to the side it turns to: with the protection boundary within 0.9 m the equipment is within reach of that turn (issue 10)"}
   D_OPEN: {value: 1.3, unit: m, note: "beyond 1.3 m from the protection boundary a U-turn toward the fault cannot reach the equipment (issue 10)"}
   BEHIND_SPAN_DEG: {value: 30.0, unit: deg, note: "how far past 90 deg the fault must lie before the equipment side decides the turn: fully from 120 deg (issue 10)"}
+  # --- arrival (issue 10, our design; see the table "Arrival" below) ---------------------
+  D_APPROACH: {value: 0.6, unit: m, note: "the arrival steering is fully in charge within 0.6 m of the protection boundary, D = 0.9 m from the equipment: the circle from there that meets the wall square at the fault has radius D / sin(2 beta) >= 0.9 m, drivable (turning radius 0.5 m) whatever the fault's angle beta off the wall's normal (issue 10)"}
+  D_AWAY: {value: 1.0, unit: m, note: "beyond 1.0 m from the protection boundary Table 1 steers alone (issue 10); between, the two blend"}
+  K_ARRIVE: {value: 1.0, unit: deg/deg, note: "arrival steering: 1 deg of wheel angle per degree of heading error, full lock (25 deg) from 25 deg; 0.8 turned too late into the square approach on tuning worlds (one stall more in 79 failure-prone worlds, seed 1000)"}
   TIE_DEG: {value: 3.0, unit: deg, note: "equipment within 3 deg of dead ahead: turning either way away from it is as good, so the tie goes to the side of the fault (issue 10)"}
 
 inputs:
@@ -105,6 +109,10 @@ inputs:
       N:  {shape: triangle, a: D_VN, b: D_N, c: D_M}           # 0 / 0.10 / 0.45 m
       M:  {shape: triangle, a: D_N, b: D_M, c: D_F}            # 0.10 / 0.45 / 0.65 m
       F:  {shape: right_shoulder, a: D_M, b: D_F}              # 0 below 0.45 m, 1 from 0.65 m
+      # Issue 10, for the table "Arrival" only (Table 2 uses VN..F): within reach of the
+      # square approach to the fault's wall, and beyond it (a Ruspini pair).
+      Approach: {shape: left_shoulder, a: D_APPROACH, b: D_AWAY}   # 1 up to 0.6 m, 0 from 1.0 m
+      Open:     {shape: right_shoulder, a: D_APPROACH, b: D_AWAY}  # 0 up to 0.6 m, 1 from 1.0 m
 
   theta_boundary:
     unit: deg
@@ -144,10 +152,36 @@ tables:
     rows:
       - when: {delta_theta: L}
         cells: {Z: 0, SP: +L1, SN: -L1, MP: +L2, MN: -L2}
-      - when: {delta_theta: M}
+      - when: {delta_theta: M, d_boundary: Open}
         cells: {Z: 0, SP: +L3, SN: -L3, MP: +L4, MN: -L4}
-      - when: {delta_theta: S}
+      - when: {delta_theta: S, d_boundary: Open}
         cells: {Z: 0, SP: +L4, SN: -L4, MP: +L5, MN: -L5}
+
+  # Arrival (issue 10, our design; a departure from Table 1, whose rows M and S now hold
+  # only beyond 1.0 m from the protection boundary, fully from 1.0 m, blending from 0.6 m).
+  # Why: Table 1 steers toward the fault itself, so a robot that sees the fault on the
+  # nearest equipment 40-60 deg off that wall's normal meets the protection boundary at
+  # that angle; from there the footprint is 30-50 cm from the fault, and protection (which
+  # must not let it advance toward the equipment) stops it: on the tuning worlds (seed
+  # 1000) 4/100 navigation, 18/100 static and 22/100 moving runs ended stalled at the
+  # boundary, most of them like that. Here, with the fault on the nearest equipment
+  # (delta_theta S or M) and the robot within 1.0 m of its protection boundary, the
+  # steering aims the heading at 2 * theta_fault - theta_boundary: relative to the wall's
+  # normal that is twice the fault's angle beta = theta_fault - theta_boundary, i.e. the
+  # tangent of the circle through the robot and the fault that meets the wall square at
+  # the fault (tangent-chord angle). Followed, beta shrinks in proportion to the distance
+  # to the wall and the robot meets the boundary facing the wall, the fault close ahead:
+  # the front centre ~9 cm from the wall, where Table 2's VN row S brakes it. Far from
+  # the equipment (Open) Table 1 applies unchanged, so the Section 6 approaches are the
+  # paper's until the last metre. The L row (fault elsewhere) is unchanged everywhere.
+  - name: Arrival
+    output: steering
+    columns: {input: theta_fault, terms: [Z, SP, SN, MP, MN]}
+    rows:
+      - when: {delta_theta: S, d_boundary: Approach}
+        cells: {Z: &arrive "max(-L6, min(L6, K_ARRIVE * wrap(2 * theta_fault - theta_boundary)))", SP: *arrive, SN: *arrive, MP: *arrive, MN: *arrive}
+      - when: {delta_theta: M, d_boundary: Approach}
+        cells: {Z: *arrive, SP: *arrive, SN: *arrive, MP: *arrive, MN: *arrive}
 
   # The fault behind (HP, HN): a full-lock turn, on one side or the other, never a mix.
   # Toward the fault, unless the fault is well behind (|theta_fault| > 90, fully from 120)
