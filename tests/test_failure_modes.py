@@ -125,3 +125,30 @@ def test_7_the_mode_does_not_chatter():
     for mode, span, nxt in zip(entered, spans, entered[1:] + [None]):
         if mode != NAVIGATION and nxt == NAVIGATION:
             assert span >= dwell, (mode, span)
+
+
+# -- stalls (issue 10, branch arrive): a robot stopped at the boundary away from the fault --------
+def test_stall_a_protection_lets_the_robot_creep_out_while_it_turns_it_away():
+    """The stage's own turn-away counts as turning away: the robot is not braked to a stop
+    while protection steers it off an oblique wall (stalled 126 cm from the fault before)."""
+    result = run_world("stall_a_braked_while_turning_away")
+    assert_clean(result)
+    crept = [s for s in result.samples
+             if s.decision.d_boundary == 0.0 and 55.0 <= abs(s.decision.theta_boundary) <= 75.0
+             and s.decision.traction > 0.0]
+    assert crept, "never crept along the boundary with the wall steeply ahead"
+    for s in crept:   # creeping only while turning hard away from the wall
+        d = s.decision
+        assert d.steering_deg * math.copysign(1.0, d.theta_boundary) <= -20.0, (s.t, d.steering_deg)
+    for s in result.samples:   # and never toward equipment within 45 deg of ahead
+        d = s.decision
+        if d.d_boundary == 0.0 and abs(d.theta_boundary) <= 45.0:
+            assert d.traction <= 0.0, (s.t, d.traction)
+
+
+def test_stall_b_near_the_fault_wall_the_robot_curves_in_to_meet_it():
+    """Within a metre of the fault's wall the robot steers to meet it square at the fault
+    rather than heading straight for it (stopped obliquely 32 cm from it before)."""
+    result = run_world("stall_b_oblique_arrival")
+    assert_clean(result)
+    assert result.metrics["mode_switches"] == 0          # navigation alone did it

@@ -27,6 +27,18 @@ TOL = 1e-9
 # Not one of the paper's tables: the hierarchy, and the equipment-protection stage (issue 10,
 # our design; several partitions over one input by design, tested on its own below).
 NOT_PAPER = {"diagnostic_robot", "equipment_protection"}
+# A second partition over one input, by design: navigation's Approach/Open pair on
+# d_boundary (issue 10, the table "Arrival": where Table 1's rows M and S give way to the
+# square approach). Each partition is checked on its own.
+SECOND_PARTITIONS = {("navigation", "d_boundary"): ("Approach", "Open")}
+
+
+def partitions(fis, name):
+    """The label groups of one input that each form a partition."""
+    labels = list(fis.spec.inputs[name].terms)
+    second = SECOND_PARTITIONS.get((fis.name, name), ())
+    groups = [[k for k in labels if k not in second], list(second)]
+    return [g for g in groups if g]
 
 
 @pytest.fixture(scope="module")
@@ -72,16 +84,16 @@ def check(fis, output, points, expected, where):
 # ---------------------------------------------------------------------------------------
 def test_every_term_peak_is_exclusive(systems):
     for fis in systems.values():
-        for name, spec in fis.spec.inputs.items():
-            labels = list(spec.terms)
-            if len(labels) < 2:
-                continue
-            for label in labels:
-                x = np.array([centre(fis, name, label)])
-                mu = {k: float(v[0]) for k, v in fis.memberships(name, x).items()}
-                assert mu[label] == pytest.approx(1.0), (fis.name, name, label, mu)
-                others = {k: v for k, v in mu.items() if k != label and v > 0}
-                assert not others, f"{fis.name}.{name}: at the peak of {label} ({x[0]:g}) also {others}"
+        for name in fis.spec.inputs:
+            for labels in partitions(fis, name):
+                if len(labels) < 2:
+                    continue
+                for label in labels:
+                    x = np.array([centre(fis, name, label)])
+                    mu = {k: float(v[0]) for k, v in fis.memberships(name, x).items() if k in labels}
+                    assert mu[label] == pytest.approx(1.0), (fis.name, name, label, mu)
+                    others = {k: v for k, v in mu.items() if k != label and v > 0}
+                    assert not others, f"{fis.name}.{name}: at the peak of {label} ({x[0]:g}) also {others}"
 
 
 def test_partitions_sum_to_one(systems):
@@ -89,17 +101,18 @@ def test_partitions_sum_to_one(systems):
     (-180, -179) of HN on the seven-set angle inputs, where only HN is (partly) true."""
     for fis in systems.values():
         for name, spec in fis.spec.inputs.items():
-            if len(spec.terms) < 2:
-                continue
-            lo, hi = spec.range.min, spec.range.max
-            x = np.linspace(lo, hi, 7201)
-            total = sum(fis.memberships(name, x).values())
-            keep = np.ones_like(x, dtype=bool)
-            if "HN" in spec.terms:
-                keep &= ~((x > -180) & (x < -179))
-                band = (x > -180) & (x < -179)
-                assert np.all(total[band] > 0), f"{fis.name}.{name}: nothing true in the tie band"
-            assert np.allclose(total[keep], 1.0), f"{fis.name}.{name}: memberships do not sum to 1"
+            for labels in partitions(fis, name):
+                if len(labels) < 2:
+                    continue
+                lo, hi = spec.range.min, spec.range.max
+                x = np.linspace(lo, hi, 7201)
+                total = sum(v for k, v in fis.memberships(name, x).items() if k in labels)
+                keep = np.ones_like(x, dtype=bool)
+                if "HN" in labels:
+                    keep &= ~((x > -180) & (x < -179))
+                    band = (x > -180) & (x < -179)
+                    assert np.all(total[band] > 0), f"{fis.name}.{name}: nothing true in the tie band"
+                assert np.allclose(total[keep], 1.0), f"{fis.name}.{name} {labels}: memberships do not sum to 1"
 
 
 def test_labels_sit_where_the_paper_puts_them(systems):
@@ -210,18 +223,45 @@ FRONT_HALF = ("Z", "SP", "SN", "MP", "MN")   # Table 1 columns kept as the paper
 
 
 def test_table1_navigation_steering(systems):
+    """Table 1 as the paper's: the row L everywhere; the rows M and S (the fault on the
+    nearest equipment) beyond D_AWAY from the protection boundary, where the square
+    approach (table "Arrival", tested below) has handed back to it. Departure, issue 10."""
     fis = systems["navigation"]
+    away = fis.constants["D_AWAY"]
     points, expected, where = [], [], []
     for dt, row in T.TABLE1.items():
+        distances = [centre(fis, "d_boundary", d) for d in T.D_BOUNDARY] if dt == "L" else [away, 3.0]
         for col in FRONT_HALF:
-            for d, tb in itertools.product(T.D_BOUNDARY, (0.0, 90.0, -90.0, 180.0)):
-                # Table 1 depends on neither d_boundary nor where the equipment is
+            for d, tb in itertools.product(distances, (0.0, 90.0, -90.0, 180.0)):
+                # there, Table 1 depends on neither d_boundary nor where the equipment is
                 points.append({"theta_fault": centre(fis, "theta_fault", col),
                                "delta_theta": centre(fis, "delta_theta", dt),
-                               "d_boundary": centre(fis, "d_boundary", d), "theta_boundary": tb})
+                               "d_boundary": d, "theta_boundary": tb})
                 expected.append(level(fis, row[col], 1.0, 1.0))
                 where.append(f"delta_theta={dt}, theta_fault={col}, d_boundary={d}, theta_boundary={tb:g}")
     check(fis, "steering", points, expected, where)
+
+
+def test_arrival_steers_for_the_square_approach_near_the_faults_wall(systems):
+    """Departure (issue 10, arrive): within D_APPROACH of the protection boundary, with the fault
+    on the nearest equipment (delta_theta S or M), the steering drives the heading toward twice
+    the fault's angle off the wall's normal: K * wrap(2 theta_fault - theta_boundary), within the
+    L6 lock; 0 when the robot faces the wall with the fault dead ahead."""
+    fis = systems["navigation"]
+    c = fis.constants
+    points, expected, where = [], [], []
+    for dt in ("S", "M"):
+        beta = centre(fis, "delta_theta", dt)
+        for col, sign, d in itertools.product(FRONT_HALF, (1.0, -1.0), (0.0, 0.3, c["D_APPROACH"])):
+            tf = centre(fis, "theta_fault", col)
+            tb = tf - sign * beta              # the wall's normal, beta off the fault
+            points.append({"theta_fault": tf, "delta_theta": beta, "d_boundary": d, "theta_boundary": tb})
+            e = (2 * tf - tb + 180.0) % 360.0 - 180.0
+            expected.append(max(-c["L6"], min(c["L6"], c["K_ARRIVE"] * e)))
+            where.append(f"delta_theta={dt}, theta_fault={col}, theta_boundary={tb:g}, d_boundary={d}")
+    check(fis, "steering", points, expected, where)
+    square = fis.evaluate({"theta_fault": 0.0, "delta_theta": 0.0, "d_boundary": 0.2, "theta_boundary": 0.0})
+    assert square["steering"] == pytest.approx(0.0)
 
 
 def test_table2_navigation_traction(systems):
