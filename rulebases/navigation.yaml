@@ -2,7 +2,8 @@ schema_version: 1
 name: navigation
 description: >-
   Fault-point search navigation (paper Section 3.3), zero-order Takagi-Sugeno.
-  steering = Table 1 (theta_fault x delta_theta), traction = Table 2
+  steering = Table 1 (theta_fault x delta_theta; within 1 m of the fault's wall the
+  table "Arrival", issue 10, steers for a square approach instead), traction = Table 2
   (theta_fault x delta_theta x d_boundary). steering is the commanded front-wheel angle
   in degrees (+ = left), traction the commanded longitudinal acceleration in m/s^2
   (docs/controller-contract.md: a constant traction a cruises at a * 1 s, so P6 = 0.10

@@ -162,7 +162,9 @@ def test_table_1_is_a_commented_array_with_the_files_numbers():
     front = _table(source, "static const navigation_real navigation_table_1[3][5] = {")
     assert front[1].split() == ["/*", "Z", "SP", "SN", "MP", "MN", "*/"]   # the columns, named
     rows = [l for l in front if "delta_theta=" in l]
-    assert [l.split("*/")[0].strip(" /*") for l in rows] == ["delta_theta=L", "delta_theta=M", "delta_theta=S"]
+    # rows M and S hold beyond the table "Arrival"'s reach (issue 10, navigation.yaml)
+    assert [l.split("*/")[0].strip(" /*") for l in rows] == ["delta_theta=L", "delta_theta=M, d_boundary=Open",
+                                                             "delta_theta=S, d_boundary=Open"]
     first = [float(v) for v in rows[0].split("{")[1].split("}")[0].split(",")]
     c = fis.constants
     assert first == [0.0, c["L1"], -c["L1"], c["L2"], -c["L2"]]   # Table 1 row L: 0, ±L1, ±L2 (navigation.yaml)
