@@ -177,16 +177,54 @@ def test_parameter_orders_follow_each_format():
     assert "term: edge Trapezoid -inf -inf -2.5 -2.5" in fll  # vertical step: Ramp is undefined there
 
 
-def test_sign_consequents_export_to_fll_as_comparisons():
-    fis = fuzzyspec.load(rulebases.resolve("builtin:static_avoidance"))
+# A table whose cells are sign consequents, as Table 3's were before issue 10 gave static
+# avoidance its pass_side signal (navigation.yaml still has some; this does not depend on it).
+SIGN_TABLE = """\
+schema_version: 1
+name: sign_table
+type: takagi_sugeno
+operators: {and: product, or: max}
+on_no_rule_fired: {action: default, value: 0.0}
+constants:
+  L3: {value: 24.0, unit: deg}
+inputs:
+  theta_obs:
+    unit: deg
+    range: {min: -90, max: 90}
+    terms:
+      N: {shape: left_shoulder, a: -30, b: 0}
+      Z: {shape: triangle, a: -30, b: 0, c: 30}
+      P: {shape: right_shoulder, a: 0, b: 30}
+signals:
+  theta_fault: {unit: deg}
+outputs:
+  steering: {unit: deg, range: {min: -30, max: 30}}
+tables:
+  - name: Table 3 (sign)
+    output: steering
+    columns: {input: theta_obs, terms: [N, Z, P]}
+    rows:
+      - when: {}
+        cells: {N: 10, Z: "side(theta_fault - theta_obs) * L3", P: -10}
+"""
+
+
+def sign_table(folder):
+    path = folder / "sign_table.yaml"
+    path.write_text(SIGN_TABLE, encoding="utf-8")
+    return fuzzyspec.load(path)
+
+
+def test_sign_consequents_export_to_fll_as_comparisons(tmp_path):
+    fis = sign_table(tmp_path)
     text = interop.export_text(fis, "fll")
     functions = [line for line in text.splitlines() if line.strip().startswith("term:") and " Function " in line]
     assert functions and all("ge(" in f and "side(" not in f for f in functions)
 
 
-def test_fis_refuses_sign_consequents_naming_the_rule():
+def test_fis_refuses_sign_consequents_naming_the_rule(tmp_path):
     with pytest.raises(fuzzyspec.SpecError) as caught:
-        interop.export_text(fuzzyspec.load(rulebases.resolve("builtin:static_avoidance")), "fis")
+        interop.export_text(sign_table(tmp_path), "fis")
     messages = [p.message for p in caught.value.problems]
     assert any("side(" in m and "Table" in m and "not an affine function" in m for m in messages)
     assert all(p.location.line for p in caught.value.problems)
