@@ -197,7 +197,7 @@ def test_constants_keep_their_unit_and_note_when_set():
 @pytest.mark.parametrize("item, message", [
     ("rules.navigaton.constants.L3=18", "unknown role 'navigaton' (did you mean 'navigation'?)"),
     ("rules.navigation.constants.L33=18", "unknown key 'L33' in constants (did you mean 'L3'?)"),
-    ("rules.navigation.tables.Table 3.rows.0.cells.SP=1", "or by name: 'Table 1', 'Table 1 (fault behind)', 'Table 2'"),
+    ("rules.navigation.tables.Table 3.rows.0.cells.SP=1", "or by name: 'Table 1', 'Arrival', 'Table 1 (fault behind)', 'Table 2'"),
     ("rules.navigation.tables.0.rows.0.cells.SPP=1", "did you mean 'SP'"),
     ("hierarchy.switching.avoid_treshold=0.6", "did you mean 'avoid_threshold'"),
     ("rule.navigation.constants.L3=18", "unknown key 'rule' (did you mean 'rules'?)"),
