@@ -201,9 +201,9 @@ static int {p}can_cross({R} theta_obs_deg, {R} centre_distance_m, {R} radius_m, 
     return {p}pyhypot(x, y - side * {P}_PASS_TURN_RADIUS_M) >= swept + radius_m + {P}_PASS_CLEARANCE_M;
 }""",
     "static_pass_side": """\
-/* Which side of a still obstacle to pass it on: +1 its left, -1 its right. In order: the natural
- * side (away from its bearing) when the fault's direction lies beyond the obstacle on that side,
- * clear of it; the only open side when an equipment wall closes the other (the gap between obstacle
+/* Which side of a still obstacle to pass it on: +1 its left, -1 its right. In order: the fault's
+ * side when the fault's direction lies beyond the obstacle on that side, clear of it (across the
+ * obstacle's front only if can_cross); the only open side when an equipment wall closes the other (the gap between obstacle
  * and wall narrower than margin + w/2 + clearance) and, across the obstacle's front, a turn that
  * way clears it (can_cross); the natural side when the obstacle is
  * PASS_TIE_DEG or more off the heading; else the fault's side of the obstacle (0: left). */
@@ -216,7 +216,11 @@ static int {p}static_pass_side({R} theta_obs_deg, {R} theta_fault_deg, {R} centr
     {R} block = {p}wrap_deg(theta_fault_deg - theta_obs_deg), needed, across, gap, bearing;
     {R} reach = (radius_m + half_width_m + {P}_PASS_CLEARANCE_M) / {p}pymax(centre_distance_m, {L:1e-09});
     {R} half_angle = {p}degrees({m:asin}({p}pymin({L:1}, reach)));
-    if (fault == natural && {m:fabs}(block) >= half_angle + {P}_PASS_FAULT_CLEAR_DEG) return natural;
+    if ({m:fabs}(block) >= half_angle + {P}_PASS_FAULT_CLEAR_DEG
+        && (fault == natural
+            || {p}can_cross(theta_obs_deg, centre_distance_m, radius_m, fault, half_width_m, half_length_m))) {
+        return fault;
+    }
     needed = protection_margin_m + half_width_m + {P}_PASS_CLEARANCE_M;
     for (k = 0; k < n_walls; k++) {
         bearing = {p}degrees(walls[k].bearing);

@@ -235,11 +235,15 @@ def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distan
     that a T–S weighted mean averages to no steering at all between them. One side, in
     this order:
 
-    1. The natural side (away from the obstacle's bearing: the smaller turn) when the
-       fault's direction lies beyond the obstacle on that side, clear of it by its angular
-       half-width asin((r + w/2 + 5 cm) / D) plus ``PASS_FAULT_CLEAR_DEG``: the robot is
-       then not passing the obstacle but heading beside it to the fault, whatever lies
-       beyond (static-3: the pillar touching the wall past the fault).
+    1. The fault's side when the fault's direction lies beyond the obstacle on that side,
+       clear of it by its angular half-width asin((r + w/2 + 5 cm) / D) plus
+       ``PASS_FAULT_CLEAR_DEG``: the robot is then not passing the obstacle but heading
+       beside it to the fault, whatever lies beyond (static-3: the pillar touching the wall
+       past the fault). On the natural side (away from the obstacle's bearing) always; across
+       the obstacle's front only if the turn clears it (as in 2.): with the robot arriving
+       straighter (navigation's Arrival table) static-3's pillar lay 15° left of the heading
+       with the fault 51° left, and "the natural side" sent the robot right round the pillar,
+       away from the fault, to stall at the wall.
     2. The only open side, when the other is closed and the robot can still get round to
        it: a side is closed when an equipment wall lies on it (its direction more than 30°
        off the line of sight to the obstacle) nearer to the obstacle's surface than the
@@ -262,8 +266,9 @@ def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distan
     block = wrap_deg(theta_fault_deg - theta_obs_deg)
     reach = (radius_m + half_width_m + PASS_CLEARANCE_M) / max(centre_distance_m, 1e-9)
     half_angle = math.degrees(math.asin(min(1.0, reach)))
-    if fault == natural and abs(block) >= half_angle + PASS_FAULT_CLEAR_DEG:
-        return natural
+    if abs(block) >= half_angle + PASS_FAULT_CLEAR_DEG and (
+            fault == natural or _can_cross(theta_obs_deg, centre_distance_m, radius_m, fault, half_width_m, half_length_m)):
+        return fault
     needed = protection_margin_m + half_width_m + PASS_CLEARANCE_M
     closed = {1: False, -1: False}
     for distance, bearing in walls:
