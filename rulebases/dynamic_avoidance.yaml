@@ -41,6 +41,7 @@ constants:
   L2E: {value: 24.0, unit: deg, note: "E level of L2: 1.33 x L2 (issue 5 tuning: was 19.0)"}
   L3E: {value: 26.5, unit: deg, note: "E level of L3: the steering lock less 0.07 deg (issue 5 tuning: was 26.0)"}
   # --- traction levels (m/s^2; cruise = level * 1 s): same values as navigation.yaml ---
+  P6: {value: 0.100, unit: m/s^2, note: "cruise 0.1 m/s = v_max, as navigation.yaml: every way out that keeps the robot moving (issue 10, see the traction tables)"}
   P5: {value: 0.090, unit: m/s^2, note: "cruise 0.09 m/s (issue 5 tuning: was 0.085)"}
   P3: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s (issue 5 tuning: was 0.055)"}
   P2: {value: 0.060, unit: m/s^2, note: "cruise 0.06 m/s (issue 5 tuning: was 0.040)"}
@@ -107,18 +108,27 @@ tables:
       - cells: {F: 0, FL: +L2E, L: +L3E, BL: +L2E, B: 0, BR: -L2E, R: -L3E, FR: -L2E}
   # Traction: keep moving when the way out is ahead or beside (turning needs speed),
   # brake when it is behind (let the obstacle pass in front).
+  # Issue 10 (moving-obstacle worlds, seeds 1000-1001): ahead and beside are now P6 (full
+  # speed, 0.1 m/s), were F P5, FL/FR P3, L/R P2 (0.09, 0.07, 0.06 m/s). Why: theta_dodge
+  # says "carry on" when the obstacle's path relative to the robot moving at v_max (0.1 m/s)
+  # keeps 0.10 m (preprocessing.dodge_direction_deg); at 0.06-0.09 m/s the robot stayed in
+  # that path longer than predicted and obstacles coming from behind-beside caught it
+  # (moving-1000-0041 head-on, moving-1001-0061 head-on, moving-1001-0024 crossing: contacts).
+  # The lateral distance gained while turning toward a way out beside grows with speed,
+  # the turn radius does not depend on it; equipment protection still caps the traction
+  # inside the protection boundary.
   - name: Dodge traction (PC level)
     output: traction
     given: {breached: PC}
     columns: {input: theta_dodge, terms: [F, FL, L, BL, B, BR, R, FR]}
     rows:
-      - cells: {F: P5, FL: P3, L: P2, BL: NB, B: NB, BR: NB, R: P2, FR: P3}
+      - cells: {F: P6, FL: P6, L: P6, BL: NB, B: NB, BR: NB, R: P6, FR: P6}
   - name: Dodge traction (E level, harder braking, never less forward speed)
     output: traction
     given: {breached: E}
     columns: {input: theta_dodge, terms: [F, FL, L, BL, B, BR, R, FR]}
     rows:
-      - cells: {F: P5, FL: P3, L: P2, BL: NBE, B: NBE, BR: NBE, R: P2, FR: P3}
+      - cells: {F: P6, FL: P6, L: P6, BL: NBE, B: NBE, BR: NBE, R: P6, FR: P6}
 
 surfaces:
   - name: Dodge steering over the way out and the breached level

@@ -228,8 +228,9 @@ class ArrayController:
             ways = {1: float(left[j]), -1: float(right[j])}
             side[j] = max(ways, key=lambda w: pre._dodge_preference(ways[w], float(nav["theta_fault"][k]),
                                                                     float(nav["theta_boundary"][k]), bool(wall_near[j])))
-        dodge[r, m] = np.where(still, pre.wrap_deg(np.degrees(np.arctan2(py, px) - heading)),
-                               np.where(side == 1, left, right))
+        way = np.where(still, pre.wrap_deg(np.degrees(np.arctan2(py, px) - heading)), np.where(side == 1, left, right))
+        way = np.where((go < needed) & (stand >= needed), 180.0, way)   # preprocessing.dodge_let_it_pass_deg
+        dodge[r, m] = _dodge_clear_of_equipment(way, nav["theta_boundary"][r], wall_near, go, stand, needed)
         self.sides[p.rows[r], m] = np.where(still, np.where(committed != 0, committed, 1), side)
         return dodge
 
@@ -311,3 +312,12 @@ def _predicted_clearance(px: np.ndarray, py: np.ndarray, vx: np.ndarray, vy: np.
     i, j = np.nonzero((gap <= gap.min(axis=1, keepdims=True) + HYPOT_CANDIDATE_M) & (ex > 0.0) & (ey > 0.0))
     gap[i, j] = _math_hypot(ex[i, j], ey[i, j]) + inside[i, j] - radius[i]
     return gap.min(axis=1)
+
+
+
+def _dodge_clear_of_equipment(way: np.ndarray, theta_boundary: np.ndarray, wall_near: np.ndarray,
+                              go: np.ndarray, stand: np.ndarray, needed: float) -> np.ndarray:
+    """:func:`preprocessing.dodge_clear_of_equipment_deg` element by element."""
+    toward = wall_near & (np.abs(way) < 112.5) & (np.abs(pre.wrap_deg(way - theta_boundary)) < 90.0)
+    kept = np.where(go >= needed, 0.0, np.where(stand > go, 180.0, way))
+    return np.where(toward, kept, way)

@@ -216,3 +216,44 @@ def _dodge_preference(direction_deg: float, theta_fault_deg: float, theta_bounda
     toward_fault = math.copysign(1.0, direction_deg) * math.copysign(1.0, theta_fault_deg) if abs(theta_fault_deg) > 1.0 else 0.0
     left = 1.0 if direction_deg >= 0.0 else 0.0
     return (round(away_from_wall / 45.0), round(forward, 6) > 0.05, toward_fault, left)
+
+
+
+
+def dodge_let_it_pass_deg(dodge_deg: float, *, clearance_go_m: float, clearance_stop_m: float,
+                          needed_m: float) -> float:
+    """θ_dodge when standing still is the answer: straight behind (180°, brake; issue 10).
+
+    If carrying on leaves less than ``needed_m`` and standing keeps it, the robot stands
+    and lets the obstacle pass, wherever its path lies. dodge_direction_deg's way out is
+    perpendicular to the obstacle's own path; for an obstacle walking ahead the same way,
+    slower, that is sideways, and on generated worlds the robot swerved out at speed,
+    turned back toward the fault behind the walker and swerved again (10 mode switches in
+    one world) until the walker stopped in front of the fault.
+    """
+    if clearance_go_m < needed_m <= clearance_stop_m:
+        return 180.0
+    return dodge_deg
+
+
+
+def dodge_clear_of_equipment_deg(dodge_deg: float, theta_boundary_deg: float, wall_near: bool, *,
+                                 clearance_go_m: float, clearance_stop_m: float, needed_m: float) -> float:
+    """θ_dodge kept out of near equipment (issue 10): a way out that moves the robot (not
+    a braking sector, |θ_dodge| < 112.5°) within 90° of the near equipment's bearing is
+    replaced by one the prediction checked: carry straight on (0°) if that keeps
+    ``needed_m``, else brake (180°) if standing keeps more than carrying on; else it
+    stands (equipment protection still holds the robot off the equipment).
+
+    On generated worlds a robot beside a wall, with an obstacle passing on its open side,
+    was sent toward the wall by the geometric way out (perpendicular to the obstacle's
+    relative path): it ran into the protection boundary facing the equipment and stalled
+    there while carrying straight on would have let the obstacle by.
+    """
+    if not wall_near or abs(dodge_deg) >= 112.5 or abs(wrap_deg(dodge_deg - theta_boundary_deg)) >= 90.0:
+        return dodge_deg
+    if clearance_go_m >= needed_m:
+        return 0.0
+    if clearance_stop_m > clearance_go_m:
+        return 180.0
+    return dodge_deg
