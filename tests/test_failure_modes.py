@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import fuzzyspec
-from fuzzy_diag.scenarios.controller import NAVIGATION
+from fuzzy_diag.scenarios.controller import AVOID_DYNAMIC, NAVIGATION
 from fuzzy_diag.scenarios.runner import run
 from fuzzy_diag.scenarios.world import load_world
 
@@ -125,3 +125,38 @@ def test_7_the_mode_does_not_chatter():
     for mode, span, nxt in zip(entered, spans, entered[1:] + [None]):
         if mode != NAVIGATION and nxt == NAVIGATION:
             assert span >= dwell, (mode, span)
+
+
+# Moving-obstacle causes found on the tuning worlds (seeds 1000-1001), each fixed in
+# dynamic_avoidance.yaml or scenarios/preprocessing.py (the dodge) and tested here.
+def _dodging(result):
+    """(sample, priority assessment) for every step spent in dynamic avoidance."""
+    for s in result.samples:
+        d = s.decision
+        if d.mode == AVOID_DYNAMIC:
+            yield s, next(a for a in d.assessments if a.name == d.priority)
+
+
+def test_8_a_way_out_ahead_is_taken_at_full_speed():
+    result = run_world("8_caught_while_carrying_on")
+    assert result.metrics["outcome"] == "arrived" and not result.metrics["obstacle_contact"]
+    ahead = [(s, a) for s, a in _dodging(result) if abs(a.dodge) <= 22.5 and a.breached < 1.0]
+    assert ahead   # the situation of the failure: carrying on, inside the safety boundary
+    for s, a in ahead:
+        # the prediction behind "carry on" assumes v_max: the dodge asks for P6 (cruise 0.1 m/s)
+        assert s.decision.mode_traction >= 0.099, (s.t, a.dodge, s.decision.mode_traction)
+
+
+def test_9_the_way_out_does_not_lead_into_near_equipment():
+    result = run_world("9_dodges_into_the_wall")
+    assert_clean(result)
+    for s, a in _dodging(result):
+        d = s.decision
+        if d.d_boundary < 0.45 and abs(a.dodge) < 112.5:   # a moving way out, the wall near
+            assert abs(((a.dodge - d.theta_boundary) + 180.0) % 360.0 - 180.0) >= 90.0, (s.t, a.dodge, d.theta_boundary)
+
+
+def test_10_behind_a_slow_walker_the_robot_still_reaches_the_fault():
+    # stalled 0.57 m from the fault before the fixes of this section; the swerving itself
+    # (10 mode switches) remains: see the world file's header
+    assert_clean(run_world("10_swerves_behind_a_slow_walker"))

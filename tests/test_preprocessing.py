@@ -183,3 +183,22 @@ def test_dodge_goes_to_the_robots_own_side_of_an_overtaking_obstacles_path():
     """Failure mode 6: an obstacle overtaking from behind-left: the way out is to the right."""
     dodge, _ = _dodge((0.4, 1.0), (0.0, 0.2), go_clear=-0.1, stop_clear=-0.1)   # obstacle 0.4 m left, 1 m behind
     assert -135.0 < dodge < -45.0
+
+
+def test_the_way_out_is_behind_when_standing_is_safe_and_carrying_on_is_not():
+    kw = dict(needed_m=0.10)
+    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.02, clearance_stop_m=0.30, **kw) == 180.0
+    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.20, clearance_stop_m=0.30, **kw) == -95.0  # carrying on is safe
+    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.02, clearance_stop_m=0.05, **kw) == -95.0  # standing is not
+
+
+def test_a_way_out_into_near_equipment_becomes_carry_on_or_stand():
+    kw = dict(needed_m=0.10)
+    wall_left = 90.0
+    assert pre.dodge_clear_of_equipment_deg(100.0, wall_left, True, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == 0.0
+    assert pre.dodge_clear_of_equipment_deg(100.0, wall_left, True, clearance_go_m=0.0, clearance_stop_m=0.05, **kw) == 180.0
+    assert pre.dodge_clear_of_equipment_deg(100.0, wall_left, True, clearance_go_m=0.05, clearance_stop_m=0.0, **kw) == 100.0
+    # away from the wall, a braking way out, or the wall not near: unchanged
+    assert pre.dodge_clear_of_equipment_deg(-60.0, wall_left, True, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == -60.0
+    assert pre.dodge_clear_of_equipment_deg(130.0, wall_left, True, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == 130.0
+    assert pre.dodge_clear_of_equipment_deg(100.0, wall_left, False, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == 100.0

@@ -189,7 +189,7 @@ def test_levels_are_ordered_and_physical(systems):
         assert 0 < d[f"L{k}"] < d[f"L{k}E"] <= LOCK_DEG, k
     assert d["L2"] < d["L3"] and d["NBE"] < d["NB"] < 0                   # E: more steering, harder braking
     for c in (systems["static_avoidance"].constants, d):
-        for k in range(1, 6):  # a traction level means the same speed in every controller
+        for k in range(1, 7):  # a traction level means the same speed in every controller (P6: issue 10, the dodge at full speed)
             if f"P{k}" in c:
                 assert c[f"P{k}"] == nav[f"P{k}"], k
         if "N1" in c:
