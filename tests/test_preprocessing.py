@@ -235,3 +235,21 @@ def test_pass_side_heads_to_a_fault_clear_of_the_obstacle_whatever_lies_beyond()
     wall = wall_beside(0.31, -4.0, 0.94, bearing=83.0)
     assert pass_side(-4.0, 33.5, distance=0.94, walls=[wall]) == 1
     assert pass_side(-4.0, 15.0, distance=0.94, walls=[wall]) == -1   # fault behind the pillar: not through the gap
+
+def test_the_way_out_is_behind_when_standing_is_safe_and_carrying_on_is_not():
+    kw = dict(needed_m=0.10)
+    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.02, clearance_stop_m=0.30, **kw) == 180.0
+    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.20, clearance_stop_m=0.30, **kw) == -95.0  # carrying on is safe
+    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.02, clearance_stop_m=0.05, **kw) == -95.0  # standing is not
+
+
+def test_a_way_out_into_near_equipment_becomes_carry_on_or_stand():
+    kw = dict(needed_m=0.10)
+    wall_left = 90.0
+    assert pre.dodge_clear_of_equipment_deg(100.0, wall_left, True, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == 0.0
+    assert pre.dodge_clear_of_equipment_deg(100.0, wall_left, True, clearance_go_m=0.0, clearance_stop_m=0.05, **kw) == 180.0
+    assert pre.dodge_clear_of_equipment_deg(100.0, wall_left, True, clearance_go_m=0.05, clearance_stop_m=0.0, **kw) == 100.0
+    # away from the wall, a braking way out, or the wall not near: unchanged
+    assert pre.dodge_clear_of_equipment_deg(-60.0, wall_left, True, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == -60.0
+    assert pre.dodge_clear_of_equipment_deg(130.0, wall_left, True, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == 130.0
+    assert pre.dodge_clear_of_equipment_deg(100.0, wall_left, False, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == 100.0
