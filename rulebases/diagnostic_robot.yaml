@@ -58,13 +58,10 @@ moving_obstacles:
   # stopped where standing still was a predicted contact was hit standing). A robot carrying on
   # beside an obstacle that crossed from the side as fast as the robot advanced was hit;
   # one turning toward the side an obstacle was crossing to was hit (generated worlds).
-  # Issue 10, moving-obstacle tuning worlds (seeds 1000-1001), two refinements of the way
-  # out (preprocessing.py): if carrying on falls short of 0.10 m and standing keeps it, the
-  # way out is straight behind (brake, let it pass) -- perpendicular to a slow walker's own
-  # path it was sideways, and robots following one swerved out at full lock and back behind
-  # it again and again; and a way out that moves the robot toward equipment nearer than
-  # 0.45 m (dodge_wall_near_m) becomes "carry straight on" if that keeps 0.10 m, else
-  # "stand" if that keeps more -- robots beside a wall were sent into it by the geometric
+  # Issue 10, moving-obstacle tuning worlds (seeds 1000-1001): a way out that moves the
+  # robot toward equipment nearer than 0.45 m (dodge_wall_near_m) becomes "carry straight
+  # on" if that keeps 0.10 m, else "stand" if that keeps more (preprocessing.py
+  # dodge_clear_of_equipment_deg): robots beside a wall were sent into it by the geometric
   # way out and stalled at the protection boundary facing the equipment.
   dodge_clearance_m: 0.10
   dodge_horizon_s: 10.0

@@ -229,7 +229,6 @@ class ArrayController:
             side[j] = max(ways, key=lambda w: pre._dodge_preference(ways[w], float(nav["theta_fault"][k]),
                                                                     float(nav["theta_boundary"][k]), bool(wall_near[j])))
         way = np.where(still, pre.wrap_deg(np.degrees(np.arctan2(py, px) - heading)), np.where(side == 1, left, right))
-        way = np.where((go < needed) & (stand >= needed), 180.0, way)   # preprocessing.dodge_let_it_pass_deg
         dodge[r, m] = _dodge_clear_of_equipment(way, nav["theta_boundary"][r], wall_near, go, stand, needed)
         self.sides[p.rows[r], m] = np.where(still, np.where(committed != 0, committed, 1), side)
         return dodge

@@ -329,7 +329,6 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
                                           {P}_DODGE_TIE_M, nav->theta_fault, nav->theta_boundary,
                                           nav->d_boundary < {P}_DODGE_WALL_NEAR_M, s->dodge_side[o->id], &side);
         s->dodge_side[o->id] = (signed char)side;
-        a->dodge = {p}dodge_let_it_pass_deg(a->dodge, clearance_go, clearance_stop, {P}_DODGE_CLEARANCE_M);
         a->dodge = {p}dodge_clear_of_equipment_deg(a->dodge, nav->theta_boundary,
                                                    nav->d_boundary < {P}_DODGE_WALL_NEAR_M, clearance_go,
                                                    clearance_stop, {P}_DODGE_CLEARANCE_M);

@@ -189,12 +189,6 @@ static {R} {p}dodge_direction_deg({R} rx, {R} ry, {R} obs_vx, {R} obs_vy, {R} in
     }
     return by_side[*side == 1 ? 0 : 1];
 }""",
-    "dodge_let_it_pass_deg": """\
-/* theta_dodge when standing keeps needed_m and carrying on does not: 180 (brake, let it pass) */
-static {R} {p}dodge_let_it_pass_deg({R} dodge_deg, {R} clearance_go_m, {R} clearance_stop_m, {R} needed_m)
-{
-    return (clearance_go_m < needed_m && needed_m <= clearance_stop_m) ? {L:180} : dodge_deg;
-}""",
     "dodge_clear_of_equipment_deg": """\
 /* theta_dodge kept out of near equipment: a way out that moves the robot (|dodge| < 112.5) within
  * 90 deg of the equipment's bearing becomes 0 (carry on) if that keeps needed_m, else 180 (brake)

@@ -134,8 +134,6 @@ class HierarchicalController:
                 tie_m=mo.dodge_tie_m, theta_fault_deg=theta_fault, theta_boundary_deg=nav["theta_boundary"],
                 wall_near=nav["d_boundary"] < mo.dodge_wall_near_m, committed=self._dodge_sides.get(o.name))
             self._dodge_sides[o.name] = side
-            dodge = pre.dodge_let_it_pass_deg(dodge, clearance_go_m=clearances[0], clearance_stop_m=clearances[1],
-                                              needed_m=mo.dodge_clearance_m)
             dodge = pre.dodge_clear_of_equipment_deg(
                 dodge, nav["theta_boundary"], nav["d_boundary"] < mo.dodge_wall_near_m,
                 clearance_go_m=clearances[0], clearance_stop_m=clearances[1], needed_m=mo.dodge_clearance_m)

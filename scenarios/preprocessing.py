@@ -220,23 +220,6 @@ def _dodge_preference(direction_deg: float, theta_fault_deg: float, theta_bounda
 
 
 
-def dodge_let_it_pass_deg(dodge_deg: float, *, clearance_go_m: float, clearance_stop_m: float,
-                          needed_m: float) -> float:
-    """θ_dodge when standing still is the answer: straight behind (180°, brake; issue 10).
-
-    If carrying on leaves less than ``needed_m`` and standing keeps it, the robot stands
-    and lets the obstacle pass, wherever its path lies. dodge_direction_deg's way out is
-    perpendicular to the obstacle's own path; for an obstacle walking ahead the same way,
-    slower, that is sideways, and on generated worlds the robot swerved out at speed,
-    turned back toward the fault behind the walker and swerved again (10 mode switches in
-    one world) until the walker stopped in front of the fault.
-    """
-    if clearance_go_m < needed_m <= clearance_stop_m:
-        return 180.0
-    return dodge_deg
-
-
-
 def dodge_clear_of_equipment_deg(dodge_deg: float, theta_boundary_deg: float, wall_near: bool, *,
                                  clearance_go_m: float, clearance_stop_m: float, needed_m: float) -> float:
     """θ_dodge kept out of near equipment (issue 10): a way out that moves the robot (not

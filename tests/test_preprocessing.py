@@ -185,13 +185,6 @@ def test_dodge_goes_to_the_robots_own_side_of_an_overtaking_obstacles_path():
     assert -135.0 < dodge < -45.0
 
 
-def test_the_way_out_is_behind_when_standing_is_safe_and_carrying_on_is_not():
-    kw = dict(needed_m=0.10)
-    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.02, clearance_stop_m=0.30, **kw) == 180.0
-    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.20, clearance_stop_m=0.30, **kw) == -95.0  # carrying on is safe
-    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.02, clearance_stop_m=0.05, **kw) == -95.0  # standing is not
-
-
 def test_a_way_out_into_near_equipment_becomes_carry_on_or_stand():
     kw = dict(needed_m=0.10)
     wall_left = 90.0

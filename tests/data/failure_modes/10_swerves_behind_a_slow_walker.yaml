@@ -3,9 +3,10 @@
 # turned it back behind the walker (10 mode switches) until the walker stopped in front of the fault;
 # the robot ended stalled at the boundary 0.57 m from the fault (before the fix). Copied unchanged
 # but for the name from moving-1000-0003.yaml (fuzzy-diag worlds generate --family moving --seed 1000).
-# After the dodge fixes (full speed; stand when standing is safe; no way out into near equipment)
-# it arrives clean, but still with 10 mode switches: carrying on whenever carrying on is safe
-# (tried) cut them to 4 here and cost 2-3 clean successes on 100 moving / mixed worlds.
+# After the dodge fixes (full speed; no way out into near equipment) it arrives clean, but still
+# with about 10 mode switches: carrying on whenever carrying on is safe (tried) cut them to 4 here
+# and cost 2-3 clean successes on 100 moving / mixed worlds; standing whenever standing is safe
+# for the 10 s horizon (tried) made the head-on robot of Section 6 moving-1 wait in the path.
 schema_version: 1
 name: failure-10-swerves-behind-a-slow-walker
 description: 'Generated (fuzzy-diag worlds 1; family moving, seed 1000, world 3): a 4.64 x 4.07 m cell,
