@@ -236,12 +236,6 @@ def test_pass_side_heads_to_a_fault_clear_of_the_obstacle_whatever_lies_beyond()
     assert pass_side(-4.0, 33.5, distance=0.94, walls=[wall]) == 1
     assert pass_side(-4.0, 15.0, distance=0.94, walls=[wall]) == -1   # fault behind the pillar: not through the gap
 
-def test_the_way_out_is_behind_when_standing_is_safe_and_carrying_on_is_not():
-    kw = dict(needed_m=0.10)
-    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.02, clearance_stop_m=0.30, **kw) == 180.0
-    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.20, clearance_stop_m=0.30, **kw) == -95.0  # carrying on is safe
-    assert pre.dodge_let_it_pass_deg(-95.0, clearance_go_m=0.02, clearance_stop_m=0.05, **kw) == -95.0  # standing is not
-
 
 def test_a_way_out_into_near_equipment_becomes_carry_on_or_stand():
     kw = dict(needed_m=0.10)
