@@ -5,15 +5,15 @@ description: >-
   static obstacle at (2.5, 2.0) and the moving one behind it along y = 2.5, right to left,
   starting with the robot. The robot first avoids the static obstacle, then the moving one
   becomes the more urgent. OUR CHOICES: static r 0.2 m; moving r 0.15 m from (4.8, 2.5) at
-  0.06 m/s, standing until 30 s and then moving for 70 s (it stops at (0.6, 2.5)). The
-  start time is what makes the paper's story happen: the paper shows the cart passing the
-  robot at 11.1 cm, i.e. it crosses the robot's way after the pillar; moving from 0 s it
-  passed the robot's line ~25 s before the robot got there (46 cm away, never avoided),
-  and from 30 s it meets the robot just after static avoidance ends (~31 s). Measured
-  (issue 10 controller): start 20-33 s all give pillar -> cart with 5-39 cm to the cart;
-  start 36 s ends in contact (the robot stops with its nose in the cart's lane) - a
-  controller failure kept as tests/data/failure_modes/ material, not hidden by this choice.
-  At 0.1 m/s from (4.6, 2.5) the moving obstacle never became the priority.
+  0.08 m/s from 0 s for 50 s (it stops at (0.8, 2.5)). The speed is what makes the paper's
+  story happen (the paper shows the cart passing the robot at 11.1 cm, so it crossed the
+  robot's way after the pillar): with issue 10's controller the robot passes the pillar on
+  its left and crosses y = 2.5 near x = 1.8 after ~30 s, where a 0.08 m/s cart meets it
+  (22.6 cm, pillar -> cart). Measured with this controller: 0.06 m/s from 0 s passes 1.3 m
+  away and is never avoided; 0.06 m/s held until 20-40 s never comes within 1.3 m;
+  0.08-0.11 m/s all give pillar -> cart (22-53 cm). Under the previous controller 0.06 m/s
+  worked and 0.1 m/s from (4.6, 2.5) never became the priority: the choice depends on the
+  controller's path, and the check is the paper's order of avoidance, not a clearance.
 seed: 1
 
 world:
@@ -38,7 +38,7 @@ obstacles:
   cart:
     radius_m: 0.15
     position: {x: 4.8, y: 2.5}
-    motion: {velocity_mps: {x: -0.06, y: 0.0}, start_s: 30, stop_s: 100}
+    motion: {velocity_mps: {x: -0.08, y: 0.0}, start_s: 0, stop_s: 50}
 
 controller:
   hierarchy: builtin:diagnostic_robot
