@@ -112,6 +112,7 @@ class ArrayController:
         self.mode = np.full(n_robots, NAV)
         self.since = np.full(n_robots, np.nan)
         self.sides = np.zeros((n_robots, n_obstacles), dtype=np.int8)
+        self.pass_sides = np.zeros((n_robots, n_obstacles), dtype=np.int8)  # still obstacles' (0: none)
 
     def decide(self, p: Sensed) -> tuple[np.ndarray, np.ndarray, Decisions]:
         """Commanded acceleration and wheel angle (rad), and the decisions behind them."""
@@ -128,6 +129,7 @@ class ArrayController:
         mode = self._switch(p, priority, necessity, o["moving"][rows, slot])
         chosen = {k: o[k][rows, slot] for k in ("breached", "theta_obs", "theta_obs_v")}
         chosen["theta_dodge"] = o["dodge"][rows, slot]
+        chosen["pass_side"] = self._pass_side(p, nav, o, slot, mode == STATIC)
         steering, traction = np.zeros(n), np.zeros(n)
         for code, role in ((NAV, "navigation"), (STATIC, "static_avoidance"), (DYNAMIC, "dynamic_avoidance")):
             mine = np.flatnonzero(mode == code)
@@ -228,10 +230,28 @@ class ArrayController:
             ways = {1: float(left[j]), -1: float(right[j])}
             side[j] = max(ways, key=lambda w: pre._dodge_preference(ways[w], float(nav["theta_fault"][k]),
                                                                     float(nav["theta_boundary"][k]), bool(wall_near[j])))
-        dodge[r, m] = np.where(still, pre.wrap_deg(np.degrees(np.arctan2(py, px) - heading)),
-                               np.where(side == 1, left, right))
+        way = np.where(still, pre.wrap_deg(np.degrees(np.arctan2(py, px) - heading)), np.where(side == 1, left, right))
+        dodge[r, m] = _dodge_clear_of_equipment(way, nav["theta_boundary"][r], wall_near, go, stand, needed)
         self.sides[p.rows[r], m] = np.where(still, np.where(committed != 0, committed, 1), side)
         return dodge
+
+    def _pass_side(self, p: Sensed, nav: dict[str, np.ndarray], o: dict[str, np.ndarray], slot: np.ndarray,
+                   avoiding: np.ndarray) -> np.ndarray:
+        """:meth:`HierarchicalController._pass_side` for the robots avoiding a still obstacle:
+        the side committed, else chosen now by the one-robot function (few robots choose in a step)."""
+        side = self.pass_sides[p.rows, slot].astype(float)
+        for k in np.flatnonzero(avoiding & (side == 0)):
+            walls = [(float(d), math.degrees(float(b))) for d, b in zip(p.wall_distance[k], p.wall_bearing[k])
+                     if math.isfinite(d)]
+            m = int(slot[k])
+            chosen = pre.static_pass_side(float(o["theta_obs"][k, m]), float(nav["theta_fault"][k]),
+                                          float(p.centre_distance[k, m]), float(p.obstacle_radius[k, m]), walls,
+                                          half_width_m=float(p.footprint_width[k]) / 2.0,
+                                          half_length_m=float(p.footprint_length[k]) / 2.0,
+                                          protection_margin_m=self.h.spec.equipment.protection_margin_m)
+            self.pass_sides[p.rows[k], m] = chosen
+            side[k] = chosen
+        return np.where(avoiding, side, 0.0)
 
     def _choose(self, o: dict[str, np.ndarray], p: Sensed) -> tuple[np.ndarray, np.ndarray]:
         """The priority obstacle (most urgent; ties: smaller breached level, then name) and
@@ -265,6 +285,7 @@ class ArrayController:
         self.mode[rows] = np.where(change, wanted, mode)
         self.since[rows] = np.where(change | fresh, p.t, since)
         self.sides[rows[change & (wanted == NAV)]] = 0  # back in navigation: the sides are chosen afresh
+        self.pass_sides[rows[change & (wanted == NAV)]] = 0
         return self.mode[rows]
 
     def _run(self, role: str, values: dict[str, np.ndarray], n: int) -> dict[str, np.ndarray]:
@@ -311,3 +332,12 @@ def _predicted_clearance(px: np.ndarray, py: np.ndarray, vx: np.ndarray, vy: np.
     i, j = np.nonzero((gap <= gap.min(axis=1, keepdims=True) + HYPOT_CANDIDATE_M) & (ex > 0.0) & (ey > 0.0))
     gap[i, j] = _math_hypot(ex[i, j], ey[i, j]) + inside[i, j] - radius[i]
     return gap.min(axis=1)
+
+
+
+def _dodge_clear_of_equipment(way: np.ndarray, theta_boundary: np.ndarray, wall_near: np.ndarray,
+                              go: np.ndarray, stand: np.ndarray, needed: float) -> np.ndarray:
+    """:func:`preprocessing.dodge_clear_of_equipment_deg` element by element."""
+    toward = wall_near & (np.abs(way) < 112.5) & (np.abs(pre.wrap_deg(way - theta_boundary)) < 90.0)
+    kept = np.where(go >= needed, 0.0, np.where(stand > go, 180.0, way))
+    return np.where(toward, kept, way)

@@ -2,7 +2,7 @@
 the fix, and the behaviour that must hold now (read from the run's metrics and log).
 
 The worlds are in tests/data/failure_modes/ (copies of `fuzzy-diag worlds generate`
-output, seed 1000, the tuning seed); each file's header says what the controller did
+output, seed 1000, the tuning seed; 4: seed 1005); each file's header says what the controller did
 there before issue 10. A property of the protection stage itself is tested on its rule
 file: no combination of the other controllers' outputs can make the robot advance toward
 equipment ahead from inside the protection boundary.
@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import fuzzyspec
-from fuzzy_diag.scenarios.controller import NAVIGATION
+from fuzzy_diag.scenarios.controller import AVOID_DYNAMIC, NAVIGATION
 from fuzzy_diag.scenarios.runner import run
 from fuzzy_diag.scenarios.world import load_world
 
@@ -100,6 +100,20 @@ def test_5_the_robot_does_not_stand_in_a_crossing_obstacles_path():
     assert not result.metrics["obstacle_contact"]
 
 
+def test_4_static_avoidance_does_not_turn_into_the_gap_by_a_wall():
+    """The pillar's right side is closed by the wall (0.40 m gap): the avoidance turns left,
+    passes it and the robot arrives (before the fix: right, stalled at the wall 2.06 m off)."""
+    result = run_world("4_avoids_toward_the_wall")
+    assert_clean(result)
+    first = []
+    for s in result.samples:
+        if s.decision.mode != NAVIGATION:
+            first.append(s.decision.steering_deg)
+        elif first:
+            break
+    assert first and sum(first) > 0.0, "the first avoidance must turn left, away from the closed gap"
+
+
 def test_6_the_robot_does_not_turn_into_an_obstacle_coming_from_its_side():
     result = run_world("6_turns_into_the_obstacle")
     assert_clean(result)
@@ -125,3 +139,64 @@ def test_7_the_mode_does_not_chatter():
     for mode, span, nxt in zip(entered, spans, entered[1:] + [None]):
         if mode != NAVIGATION and nxt == NAVIGATION:
             assert span >= dwell, (mode, span)
+
+
+# -- stalls (issue 10, branch arrive): a robot stopped at the boundary away from the fault --------
+def test_stall_a_protection_lets_the_robot_creep_out_while_it_turns_it_away():
+    """The stage's own turn-away counts as turning away: the robot is not braked to a stop
+    while protection steers it off an oblique wall (stalled 126 cm from the fault before)."""
+    result = run_world("stall_a_braked_while_turning_away")
+    assert_clean(result)
+    crept = [s for s in result.samples
+             if s.decision.d_boundary == 0.0 and 55.0 <= abs(s.decision.theta_boundary) <= 75.0
+             and s.decision.traction > 0.0]
+    assert crept, "never crept along the boundary with the wall steeply ahead"
+    for s in crept:   # creeping only while turning hard away from the wall
+        d = s.decision
+        assert d.steering_deg * math.copysign(1.0, d.theta_boundary) <= -20.0, (s.t, d.steering_deg)
+    for s in result.samples:   # and never toward equipment within 45 deg of ahead
+        d = s.decision
+        if d.d_boundary == 0.0 and abs(d.theta_boundary) <= 45.0:
+            assert d.traction <= 0.0, (s.t, d.traction)
+
+
+def test_stall_b_near_the_fault_wall_the_robot_curves_in_to_meet_it():
+    """Within a metre of the fault's wall the robot steers to meet it square at the fault
+    rather than heading straight for it (stopped obliquely 32 cm from it before)."""
+    result = run_world("stall_b_oblique_arrival")
+    assert_clean(result)
+    assert result.metrics["mode_switches"] == 0          # navigation alone did it
+
+# Moving-obstacle causes found on the tuning worlds (seeds 1000-1001), each fixed in
+# dynamic_avoidance.yaml or scenarios/preprocessing.py (the dodge) and tested here.
+def _dodging(result):
+    """(sample, priority assessment) for every step spent in dynamic avoidance."""
+    for s in result.samples:
+        d = s.decision
+        if d.mode == AVOID_DYNAMIC:
+            yield s, next(a for a in d.assessments if a.name == d.priority)
+
+
+def test_8_a_way_out_ahead_is_taken_at_full_speed():
+    result = run_world("8_caught_while_carrying_on")
+    assert result.metrics["outcome"] == "arrived" and not result.metrics["obstacle_contact"]
+    ahead = [(s, a) for s, a in _dodging(result) if abs(a.dodge) <= 22.5 and a.breached < 1.0]
+    assert ahead   # the situation of the failure: carrying on, inside the safety boundary
+    for s, a in ahead:
+        # the prediction behind "carry on" assumes v_max: the dodge asks for P6 (cruise 0.1 m/s)
+        assert s.decision.mode_traction >= 0.099, (s.t, a.dodge, s.decision.mode_traction)
+
+
+def test_9_the_way_out_does_not_lead_into_near_equipment():
+    result = run_world("9_dodges_into_the_wall")
+    assert_clean(result)
+    for s, a in _dodging(result):
+        d = s.decision
+        if d.d_boundary < 0.45 and abs(a.dodge) < 112.5:   # a moving way out, the wall near
+            assert abs(((a.dodge - d.theta_boundary) + 180.0) % 360.0 - 180.0) >= 90.0, (s.t, a.dodge, d.theta_boundary)
+
+
+def test_10_behind_a_slow_walker_the_robot_still_reaches_the_fault():
+    # stalled 0.57 m from the fault before the fixes of this section; the swerving itself
+    # (10 mode switches) remains: see the world file's header
+    assert_clean(run_world("10_swerves_behind_a_slow_walker"))

@@ -27,6 +27,18 @@ TOL = 1e-9
 # Not one of the paper's tables: the hierarchy, and the equipment-protection stage (issue 10,
 # our design; several partitions over one input by design, tested on its own below).
 NOT_PAPER = {"diagnostic_robot", "equipment_protection"}
+# A second partition over one input, by design: navigation's Approach/Open pair on
+# d_boundary (issue 10, the table "Arrival": where Table 1's rows M and S give way to the
+# square approach). Each partition is checked on its own.
+SECOND_PARTITIONS = {("navigation", "d_boundary"): ("Approach", "Open")}
+
+
+def partitions(fis, name):
+    """The label groups of one input that each form a partition."""
+    labels = list(fis.spec.inputs[name].terms)
+    second = SECOND_PARTITIONS.get((fis.name, name), ())
+    groups = [[k for k in labels if k not in second], list(second)]
+    return [g for g in groups if g]
 
 
 @pytest.fixture(scope="module")
@@ -72,16 +84,16 @@ def check(fis, output, points, expected, where):
 # ---------------------------------------------------------------------------------------
 def test_every_term_peak_is_exclusive(systems):
     for fis in systems.values():
-        for name, spec in fis.spec.inputs.items():
-            labels = list(spec.terms)
-            if len(labels) < 2:
-                continue
-            for label in labels:
-                x = np.array([centre(fis, name, label)])
-                mu = {k: float(v[0]) for k, v in fis.memberships(name, x).items()}
-                assert mu[label] == pytest.approx(1.0), (fis.name, name, label, mu)
-                others = {k: v for k, v in mu.items() if k != label and v > 0}
-                assert not others, f"{fis.name}.{name}: at the peak of {label} ({x[0]:g}) also {others}"
+        for name in fis.spec.inputs:
+            for labels in partitions(fis, name):
+                if len(labels) < 2:
+                    continue
+                for label in labels:
+                    x = np.array([centre(fis, name, label)])
+                    mu = {k: float(v[0]) for k, v in fis.memberships(name, x).items() if k in labels}
+                    assert mu[label] == pytest.approx(1.0), (fis.name, name, label, mu)
+                    others = {k: v for k, v in mu.items() if k != label and v > 0}
+                    assert not others, f"{fis.name}.{name}: at the peak of {label} ({x[0]:g}) also {others}"
 
 
 def test_partitions_sum_to_one(systems):
@@ -89,17 +101,18 @@ def test_partitions_sum_to_one(systems):
     (-180, -179) of HN on the seven-set angle inputs, where only HN is (partly) true."""
     for fis in systems.values():
         for name, spec in fis.spec.inputs.items():
-            if len(spec.terms) < 2:
-                continue
-            lo, hi = spec.range.min, spec.range.max
-            x = np.linspace(lo, hi, 7201)
-            total = sum(fis.memberships(name, x).values())
-            keep = np.ones_like(x, dtype=bool)
-            if "HN" in spec.terms:
-                keep &= ~((x > -180) & (x < -179))
-                band = (x > -180) & (x < -179)
-                assert np.all(total[band] > 0), f"{fis.name}.{name}: nothing true in the tie band"
-            assert np.allclose(total[keep], 1.0), f"{fis.name}.{name}: memberships do not sum to 1"
+            for labels in partitions(fis, name):
+                if len(labels) < 2:
+                    continue
+                lo, hi = spec.range.min, spec.range.max
+                x = np.linspace(lo, hi, 7201)
+                total = sum(v for k, v in fis.memberships(name, x).items() if k in labels)
+                keep = np.ones_like(x, dtype=bool)
+                if "HN" in labels:
+                    keep &= ~((x > -180) & (x < -179))
+                    band = (x > -180) & (x < -179)
+                    assert np.all(total[band] > 0), f"{fis.name}.{name}: nothing true in the tie band"
+                assert np.allclose(total[keep], 1.0), f"{fis.name}.{name} {labels}: memberships do not sum to 1"
 
 
 def test_labels_sit_where_the_paper_puts_them(systems):
@@ -189,7 +202,7 @@ def test_levels_are_ordered_and_physical(systems):
         assert 0 < d[f"L{k}"] < d[f"L{k}E"] <= LOCK_DEG, k
     assert d["L2"] < d["L3"] and d["NBE"] < d["NB"] < 0                   # E: more steering, harder braking
     for c in (systems["static_avoidance"].constants, d):
-        for k in range(1, 6):  # a traction level means the same speed in every controller
+        for k in range(1, 7):  # a traction level means the same speed in every controller (P6: issue 10, the dodge at full speed)
             if f"P{k}" in c:
                 assert c[f"P{k}"] == nav[f"P{k}"], k
         if "N1" in c:
@@ -210,18 +223,45 @@ FRONT_HALF = ("Z", "SP", "SN", "MP", "MN")   # Table 1 columns kept as the paper
 
 
 def test_table1_navigation_steering(systems):
+    """Table 1 as the paper's: the row L everywhere; the rows M and S (the fault on the
+    nearest equipment) beyond D_AWAY from the protection boundary, where the square
+    approach (table "Arrival", tested below) has handed back to it. Departure, issue 10."""
     fis = systems["navigation"]
+    away = fis.constants["D_AWAY"]
     points, expected, where = [], [], []
     for dt, row in T.TABLE1.items():
+        distances = [centre(fis, "d_boundary", d) for d in T.D_BOUNDARY] if dt == "L" else [away, 3.0]
         for col in FRONT_HALF:
-            for d, tb in itertools.product(T.D_BOUNDARY, (0.0, 90.0, -90.0, 180.0)):
-                # Table 1 depends on neither d_boundary nor where the equipment is
+            for d, tb in itertools.product(distances, (0.0, 90.0, -90.0, 180.0)):
+                # there, Table 1 depends on neither d_boundary nor where the equipment is
                 points.append({"theta_fault": centre(fis, "theta_fault", col),
                                "delta_theta": centre(fis, "delta_theta", dt),
-                               "d_boundary": centre(fis, "d_boundary", d), "theta_boundary": tb})
+                               "d_boundary": d, "theta_boundary": tb})
                 expected.append(level(fis, row[col], 1.0, 1.0))
                 where.append(f"delta_theta={dt}, theta_fault={col}, d_boundary={d}, theta_boundary={tb:g}")
     check(fis, "steering", points, expected, where)
+
+
+def test_arrival_steers_for_the_square_approach_near_the_faults_wall(systems):
+    """Departure (issue 10, arrive): within D_APPROACH of the protection boundary, with the fault
+    on the nearest equipment (delta_theta S or M), the steering drives the heading toward twice
+    the fault's angle off the wall's normal: K * wrap(2 theta_fault - theta_boundary), within the
+    L6 lock; 0 when the robot faces the wall with the fault dead ahead."""
+    fis = systems["navigation"]
+    c = fis.constants
+    points, expected, where = [], [], []
+    for dt in ("S", "M"):
+        beta = centre(fis, "delta_theta", dt)
+        for col, sign, d in itertools.product(FRONT_HALF, (1.0, -1.0), (0.0, 0.3, c["D_APPROACH"])):
+            tf = centre(fis, "theta_fault", col)
+            tb = tf - sign * beta              # the wall's normal, beta off the fault
+            points.append({"theta_fault": tf, "delta_theta": beta, "d_boundary": d, "theta_boundary": tb})
+            e = (2 * tf - tb + 180.0) % 360.0 - 180.0
+            expected.append(max(-c["L6"], min(c["L6"], c["K_ARRIVE"] * e)))
+            where.append(f"delta_theta={dt}, theta_fault={col}, theta_boundary={tb:g}, d_boundary={d}")
+    check(fis, "steering", points, expected, where)
+    square = fis.evaluate({"theta_fault": 0.0, "delta_theta": 0.0, "d_boundary": 0.2, "theta_boundary": 0.0})
+    assert square["steering"] == pytest.approx(0.0)
 
 
 def test_table2_navigation_traction(systems):
@@ -289,19 +329,44 @@ def test_navigation_fault_behind_turns_away_from_equipment_within_reach(systems)
 # ---------------------------------------------------------------------------------------
 # Tables 3 and 4: static avoidance (S, PC, E levels)
 # ---------------------------------------------------------------------------------------
+def _paper_pass_sides(d, col, tf, tb):
+    """Departure (issue 10): the sign of the Z, SP and SN cells is the controller's pass_side
+    (scenarios/preprocessing.py static_pass_side). The paper's cell is what the file gives
+    when pass_side is the paper's sign for that cell: Z sgn(theta_fault) in rows F/M,
+    -sgn(theta_boundary) in N/VN; SP -1, SN +1 (away from the obstacle). The other columns
+    do not read it: both signs."""
+    if col == "Z":
+        return [math.copysign(1.0, tf) if d in ("F", "M") else -math.copysign(1.0, tb)]
+    return {"SP": [-1.0], "SN": [1.0]}.get(col, [1.0, -1.0])
+
+
 def _static_points(fis, breached_label, cell_of, output):
     points, expected, where = [], [], []
     for d, dt, col, (tf, tb) in itertools.product(T.D_BOUNDARY, T.DELTA, T.THETA7, SIGNALS):
         cell, enhanced = cell_of(d, dt, col)
-        points.append({"breached": centre(fis, "breached", breached_label),
-                       "theta_obs": centre(fis, "theta_obs", col),
-                       "d_boundary": centre(fis, "d_boundary", d),
-                       "delta_theta": centre(fis, "delta_theta", dt),
-                       "theta_fault": tf, "theta_boundary": tb})
-        expected.append(level(fis, cell, tf, tb, enhanced))
-        where.append(f"breached={breached_label}, d_boundary={d}, delta_theta={dt}, theta_obs={col}, "
-                     f"theta_fault={tf:g}, theta_boundary={tb:g}")
+        for side in _paper_pass_sides(d, col, tf, tb):
+            points.append({"breached": centre(fis, "breached", breached_label),
+                           "theta_obs": centre(fis, "theta_obs", col),
+                           "d_boundary": centre(fis, "d_boundary", d),
+                           "delta_theta": centre(fis, "delta_theta", dt),
+                           "pass_side": side})
+            expected.append(level(fis, cell, tf, tb, enhanced))
+            where.append(f"breached={breached_label}, d_boundary={d}, delta_theta={dt}, theta_obs={col}, "
+                         f"theta_fault={tf:g}, theta_boundary={tb:g}, pass_side={side:g}")
     check(fis, output, points, expected, where)
+
+
+@pytest.mark.parametrize("breached", ["PC", "E"])
+def test_static_crossing_an_obstacles_front_turns_at_l3(systems, breached):
+    """Departure (issue 10): passing an SP/SN obstacle on the side of its bearing (pass_side
+    chosen so by a wall that closes the other side) takes the hardest avoidance turn, L3."""
+    fis = systems["static_avoidance"]
+    e = "E" if breached == "E" else ""
+    for col, side in (("SP", 1.0), ("SN", -1.0)):
+        for d in T.D_BOUNDARY:
+            out = fis.evaluate({"breached": centre(fis, "breached", breached), "theta_obs": centre(fis, "theta_obs", col),
+                                "d_boundary": centre(fis, "d_boundary", d), "delta_theta": 90.0, "pass_side": side})
+            assert out["steering"] == pytest.approx(side * fis.constants["L3" + e]), (col, d)
 
 
 def _table3_cell(d, col):
@@ -388,16 +453,17 @@ def test_dynamic_s_level(systems):
     assert np.allclose(out["steering"], 0.0) and np.allclose(out["traction"], fis.constants["P5"])
 
 
-def test_sign_ties_turn_left(systems):
-    """sgn(0): an obstacle dead ahead with the fault dead ahead (or the equipment dead
-    ahead) must still be avoided; the paper picks a left turn in its head-on case."""
+def test_an_obstacle_dead_ahead_is_avoided_at_l3_on_the_side_chosen(systems):
+    """An obstacle dead ahead is always avoided at L3, on pass_side, near equipment or far.
+    The side, ties included (the paper's left in its head-on case), is settled before the
+    rule file: scenarios/preprocessing.py static_pass_side and dodge_direction_deg
+    (tests/test_preprocessing.py)."""
     stat = systems["static_avoidance"]
-    base = {"breached": centre(stat, "breached", "PC"), "theta_obs": 0.0, "delta_theta": 90.0,
-            "theta_fault": 0.0, "theta_boundary": 0.0}
-    assert stat.evaluate(dict(base, d_boundary=1.0))["steering"] == pytest.approx(stat.constants["L3"])
-    assert stat.evaluate(dict(base, d_boundary=0.0))["steering"] == pytest.approx(stat.constants["L3"])
-    # a moving obstacle's tie (the robot in its path) is settled before the rule file, in
-    # scenarios/preprocessing.py dodge_direction_deg (tests/test_preprocessing.py)
+    base = {"breached": centre(stat, "breached", "PC"), "theta_obs": 0.0, "delta_theta": 90.0}
+    for d in (1.0, 0.0):
+        for side in (1.0, -1.0):
+            assert stat.evaluate(dict(base, d_boundary=d, pass_side=side))["steering"] == \
+                pytest.approx(side * stat.constants["L3"])
 
 
 # ---------------------------------------------------------------------------------------
@@ -549,14 +615,16 @@ def test_cli_validates_every_rule_file():
     assert result.exit_code == 0, result.output
 
 
-def test_obstacle_ahead_side_does_not_flip_as_the_robot_turns(systems):
-    """Z-column "steer toward the fault": written relative to the obstacle, so turning the
-    robot (which shifts theta_fault and theta_obs alike) cannot flip the sign (chatter).
-    With the paper's literal sgn(theta_fault) it flips as soon as theta_fault crosses 0."""
+def test_the_forward_sector_never_averages_to_no_turn(systems):
+    """Issue 10: with one pass_side for Z, SP and SN the steering over the whole forward
+    sector (|theta_obs| < 30) has that side's sign and at least L2, at every boundary
+    distance. The paper's cells averaged to ~0 between rows N and M (static-3 hit its
+    pillar) and between Z and SP/SN (a generated world hit its obstacle)."""
     stat = systems["static_avoidance"]
-    turns = np.linspace(-8.0, 8.0, 33)       # robot heading changes, deg
-    fault, obstacle = 2.0, -1.0              # fault 3 deg left of the obstacle, both ahead
-    s = stat.evaluate({"breached": np.full_like(turns, centre(stat, "breached", "PC")),
-                       "theta_obs": obstacle - turns, "theta_fault": fault - turns, "d_boundary": 1.0,
-                       "delta_theta": 120.0, "theta_boundary": 90.0})["steering"]
-    assert np.all(s > 0), s
+    obs, d = np.meshgrid(np.linspace(-29.0, 29.0, 59), np.linspace(0.0, 1.0, 41))
+    obs, d = obs.ravel(), d.ravel()
+    for side in (1.0, -1.0):
+        s = stat.evaluate({"breached": np.full_like(obs, centre(stat, "breached", "PC")), "theta_obs": obs,
+                           "d_boundary": d, "delta_theta": np.full_like(obs, 120.0),
+                           "pass_side": np.full_like(obs, side)})["steering"]
+        assert np.all(side * s >= stat.constants["L2"] - TOL), s
