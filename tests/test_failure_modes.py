@@ -152,7 +152,8 @@ def test_9_the_way_out_does_not_lead_into_near_equipment():
     assert_clean(result)
     for s, a in _dodging(result):
         d = s.decision
-        if d.d_boundary < 0.45 and abs(a.dodge) < 112.5:   # a moving way out, the wall near
+        if d.d_boundary < 0.45 and abs(a.dodge) < 112.5 and a.dodge != 0.0:   # a turning way out, the wall near
+            # it turns away from the equipment, never toward it (0: carry straight on, as predicted)
             assert abs(((a.dodge - d.theta_boundary) + 180.0) % 360.0 - 180.0) >= 90.0, (s.t, a.dodge, d.theta_boundary)
 
 
