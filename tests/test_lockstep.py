@@ -109,8 +109,31 @@ def random_worlds(n: int, seed: int, seconds: float = 20.0):
     return worlds
 
 
+def a_world_that_ends_in_contact():
+    """A generated world with its obstacle sent straight at the robot at 0.3 m/s from 0.9 m
+    ahead (no controller can avoid it): the contact path must be compared too, and the
+    issue-10 controller no longer collides in the first 20 s of any of the 200 worlds."""
+    import dataclasses
+    import math
+
+    import yaml
+
+    from fuzzy_diag.scenarios import generate
+
+    g = generate.generate_world("moving", 13, 0)
+    data = yaml.safe_load(g.text)
+    start = data["robot"]["start"]
+    heading = math.radians(start["heading_deg"])
+    (name, obstacle), = data["obstacles"].items()
+    obstacle["position"] = {"x": start["x"] + 0.9 * math.cos(heading), "y": start["y"] + 0.9 * math.sin(heading)}
+    obstacle["motion"] = {"velocity_mps": {"x": -0.3 * math.cos(heading), "y": -0.3 * math.sin(heading)},
+                          "start_s": 0.0, "stop_s": 3.0}
+    w = world.world_from_text(yaml.safe_dump(data), "contact.yaml")
+    return dataclasses.replace(w, time_limit=min(w.time_limit, 20.0))
+
+
 def test_two_hundred_generated_worlds_run_the_same_in_lockstep():
-    worlds = random_worlds(200, seed=13)
+    worlds = random_worlds(200, seed=13) + [a_world_that_ends_in_contact()]
     one = [runner.run(w, hierarchy=batch.hierarchy_of(w)) for w in worlds]
     many = batch.run_batch(worlds, keep_samples=False)
     for a, b in zip(one, many):
