@@ -167,6 +167,14 @@ class EndSpec(_Strict):
     waiting_clearance_m: float = Field(default=1.5, gt=0, allow_inf_nan=False)
 
 
+def _within_run_limit(name: str, value: float, limit: float, what: str) -> float:
+    """``value`` if it is at most the documented ``limit`` of a run, else the refusal."""
+    if value > limit:
+        raise ValueError(f"{name} {value:g} s is beyond the limit of {limit:g} s {what} "
+                         f"(docs/workflow.md, 'Limits of a run')")
+    return value
+
+
 class SimSpec(_Strict):
     step_s: float = Field(gt=0, allow_inf_nan=False, description=(
         f"control step, s: 0 < step_s ≤ {MAX_STEP_S:g} (integrated in sub-steps of at most 10 ms), and at most "
@@ -179,18 +187,12 @@ class SimSpec(_Strict):
     @field_validator("step_s")
     @classmethod
     def _step_within_limit(cls, value: float) -> float:
-        if value > MAX_STEP_S:
-            raise ValueError(f"step_s {value:g} s is beyond the limit of {MAX_STEP_S:g} s per control step "
-                             f"(docs/workflow.md, 'Limits of a run')")
-        return value
+        return _within_run_limit("step_s", value, MAX_STEP_S, "per control step")
 
     @field_validator("time_limit_s")
     @classmethod
     def _time_within_limit(cls, value: float) -> float:
-        if value > MAX_TIME_LIMIT_S:
-            raise ValueError(f"time_limit_s {value:g} s is beyond the limit of {MAX_TIME_LIMIT_S:g} s of simulated "
-                             f"time (docs/workflow.md, 'Limits of a run')")
-        return value
+        return _within_run_limit("time_limit_s", value, MAX_TIME_LIMIT_S, "of simulated time")
 
     @model_validator(mode="after")
     def _limit_after_step(self) -> "SimSpec":
