@@ -64,6 +64,7 @@ constants:
   P3: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s (issue 5 tuning: was 0.055)"}
   P2: {value: 0.060, unit: m/s^2, note: "cruise 0.06 m/s (issue 5 tuning: was 0.040)"}
   P1: {value: 0.050, unit: m/s^2, note: "cruise 0.05 m/s: the slowest forward level. Raised with P2-P5 so that avoidance (Tables 4, 7 use P1-P3) keeps enough speed to turn: with tau = 1 s a level is a cruising speed and yaw rate = v tan(delta)/l, so at 0.025 m/s the robot could not get out of a head-on obstacle's way (moving-1 collided); creeping along the protection boundary at P1 is faster too, hence the weaker N levels below (issue 5 tuning: was 0.025)"}
+  K_SEEK: {value: 1.0, unit: deg/deg, note: "TRIAL"}
   N1: {value: -0.010, unit: m/s^2, note: "as navigation.yaml N1 (the same level in every controller) (issue 5 tuning: was -0.050)"}
   P5E: {value: 0.045, unit: m/s^2, note: "E level of P5: half (issue 5 tuning: was 0.0425)"}
   P4E: {value: 0.040, unit: m/s^2, note: "E level of P4: half (issue 5 tuning: was 0.035)"}
@@ -126,6 +127,7 @@ inputs:
       L: {shape: right_shoulder, a: DT_M, b: DT_L}
 
 signals:
+  theta_fault: {unit: deg}
   pass_side: {unit: "1"}        # +1 / -1: pass the obstacle on its left / right (see description; issue 10)
 
 outputs:
@@ -149,9 +151,9 @@ tables:
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:   # the paper's two rows now have the same cells (one pass_side for both; see description)
       - when: {d_boundary: [F, M]}
-        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: -L1, MN: +L1, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "min(-L1, max(-L3, K_SEEK * theta_fault))", MN: "max(L1, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(L1, K_SEEK * theta_fault))", HN: "max(-L1, min(L3, K_SEEK * theta_fault))"}
       - when: {d_boundary: [N, VN]}
-        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: -L1, MN: +L1, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "max(-L3, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(L1, K_SEEK * theta_fault))", HN: "max(-L1, min(L3, K_SEEK * theta_fault))"}
 
   - name: Table 3 (E level, enhanced)
     output: steering
@@ -159,9 +161,9 @@ tables:
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
       - when: {d_boundary: [F, M]}
-        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: -L1E, MN: +L1E, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "min(-L1E, max(-L3E, K_SEEK * theta_fault))", MN: "max(L1E, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(L1, K_SEEK * theta_fault))", HN: "max(-L1, min(L3E, K_SEEK * theta_fault))"}
       - when: {d_boundary: [N, VN]}
-        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: -L1E, MN: +L1E, HP: 0, HN: 0}
+        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "max(-L3E, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(L1, K_SEEK * theta_fault))", HN: "max(-L1, min(L3E, K_SEEK * theta_fault))"}
 
   # ---- traction ---------------------------------------------------------------------
   # The paper's row "VN, S/M" is written as two rows (one per label, same cells) so that
