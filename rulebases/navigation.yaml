@@ -27,7 +27,7 @@ constants:
   L3: {value: 15.0, unit: deg, note: "R = 0.93 m: moderate turn; the largest turn allowed when delta_theta is Large (suppressed steering)"}
   L4: {value: 18.0, unit: deg, note: "R = 0.77 m: firm turn"}
   L5: {value: 22.0, unit: deg, note: "R = 0.62 m: strong turn"}
-  L6: {value: 25.0, unit: deg, note: "R = 0.54 m: near full lock (26.57 deg), 1.6 deg margin so the command stays holdable"}
+  L6: {value: 26.5, unit: deg, note: "R = 0.54 m: near full lock (26.57 deg), 1.6 deg margin so the command stays holdable"}
   # --- traction levels (m/s^2, commanded acceleration; cruise speed = level * 1 s) -----
   P6: {value: 0.100, unit: m/s^2, note: "cruises at the desired 0.1 m/s (paper Section 6); also a_max of the safety boundary"}
   P5: {value: 0.090, unit: m/s^2, note: "cruise 0.09 m/s (issue 5 tuning: was 0.085)"}
