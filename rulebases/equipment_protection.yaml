@@ -52,7 +52,7 @@ constants:
   STANDOFF_GAIN: {value: 100.0, unit: deg/m, note: "how far the heading may point in (outside the standoff) or must point out (inside it): 10 deg per 0.1 m"}
   ALIGN_GAIN: {value: 1.5, unit: deg/deg, note: "steering per degree that the heading points into the equipment beyond parallel (theta_boundary off +-90): full lock from 17 deg; at 0.05 m/s the heading settles in about l / (v K) = 3 s"}
   TIE_DEG: {value: 3.0, unit: deg, note: "equipment within 3 deg of dead ahead: turning either way away from it is as good, so the tie goes to the side of the fault"}
-  LOCK_DEG: {value: 26.5, unit: deg, note: "the turn-away steering is held within +-25 deg (navigation's L6, 1.6 deg inside the lock)"}
+  LOCK_DEG: {value: 26.5, unit: deg, note: "the turn-away steering is held within +-26.5 deg (navigation's L6, the lock less 0.07 deg; issue 10: was 25, see navigation.yaml L6)"}
   DT_M: {value: 40.0, unit: deg, note: "as navigation.yaml: Large begins here"}
   DT_L: {value: 65.0, unit: deg, note: "as navigation.yaml: Large fully true from here (the fault is not where the nearest equipment is)"}
   TB_FRONT: {value: 60.0, unit: deg, note: "as navigation.yaml: equipment Front fully true within 60 deg of ahead"}

@@ -27,7 +27,7 @@ constants:
   L3: {value: 15.0, unit: deg, note: "R = 0.93 m: moderate turn; the largest turn allowed when delta_theta is Large (suppressed steering)"}
   L4: {value: 18.0, unit: deg, note: "R = 0.77 m: firm turn"}
   L5: {value: 22.0, unit: deg, note: "R = 0.62 m: strong turn"}
-  L6: {value: 26.5, unit: deg, note: "R = 0.54 m: near full lock (26.57 deg), 1.6 deg margin so the command stays holdable"}
+  L6: {value: 26.5, unit: deg, note: "R = 0.50 m: the steering lock (26.57 deg) less 0.07 deg, as static avoidance's L3E (issue 10: was 25.0, R = 0.54 m). The world generator's fairness check (scenarios/fairness.py can_turn_away) lets a robot start where a turn at the full lock just clears the equipment; at 25 deg such robots (tuning worlds, seed 1600: e.g. static no. 71) met the boundary mid-turn and stopped. 26.5 is still holdable (the robot clamps at 26.57). Tuning worlds, seeds 1600 / 1700 (200 per family), clean success: navigation 196 -> 198 / 195 -> 195, static 186 -> 187 / 183 -> 184, moving 162 -> 168 / 154 -> 158, mixed 152 -> 155 / 149 -> 150"}
   # --- traction levels (m/s^2, commanded acceleration; cruise speed = level * 1 s) -----
   P6: {value: 0.100, unit: m/s^2, note: "cruises at the desired 0.1 m/s (paper Section 6); also a_max of the safety boundary"}
   P5: {value: 0.090, unit: m/s^2, note: "cruise 0.09 m/s (issue 5 tuning: was 0.085)"}
@@ -65,7 +65,7 @@ constants:
   # --- arrival (issue 10, our design; see the table "Arrival" below) ---------------------
   D_APPROACH: {value: 0.6, unit: m, note: "the arrival steering is fully in charge within 0.6 m of the protection boundary, D = 0.9 m from the equipment: the circle from there that meets the wall square at the fault has radius D / sin(2 beta) >= 0.9 m, drivable (turning radius 0.5 m) whatever the fault's angle beta off the wall's normal (issue 10)"}
   D_AWAY: {value: 1.0, unit: m, note: "beyond 1.0 m from the protection boundary Table 1 steers alone (issue 10); between, the two blend"}
-  K_ARRIVE: {value: 1.0, unit: deg/deg, note: "arrival steering: 1 deg of wheel angle per degree of heading error, full lock (25 deg) from 25 deg; 0.8 turned too late into the square approach on tuning worlds (one stall more in 79 failure-prone worlds, seed 1000)"}
+  K_ARRIVE: {value: 1.0, unit: deg/deg, note: "arrival steering: 1 deg of wheel angle per degree of heading error, full lock (L6) from L6 deg; 0.8 turned too late into the square approach on tuning worlds (one stall more in 79 failure-prone worlds, seed 1000)"}
   TIE_DEG: {value: 3.0, unit: deg, note: "equipment within 3 deg of dead ahead: turning either way away from it is as good, so the tie goes to the side of the fault (issue 10)"}
 
 inputs:

@@ -64,7 +64,7 @@ constants:
   P3: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s (issue 5 tuning: was 0.055)"}
   P2: {value: 0.060, unit: m/s^2, note: "cruise 0.06 m/s (issue 5 tuning: was 0.040)"}
   P1: {value: 0.050, unit: m/s^2, note: "cruise 0.05 m/s: the slowest forward level. Raised with P2-P5 so that avoidance (Tables 4, 7 use P1-P3) keeps enough speed to turn: with tau = 1 s a level is a cruising speed and yaw rate = v tan(delta)/l, so at 0.025 m/s the robot could not get out of a head-on obstacle's way (moving-1 collided); creeping along the protection boundary at P1 is faster too, hence the weaker N levels below (issue 5 tuning: was 0.025)"}
-  K_SEEK: {value: 1.0, unit: deg/deg, note: "TRIAL"}
+  K_SEEK: {value: 1.0, unit: deg/deg, note: "the beside-obstacle columns MP, MN, HP, HN (issue 10, stall fix; see the tables' comment): steering toward the fault, one degree of wheel angle per degree of fault angle, bounded away from the obstacle. 0.5 and 1.0 gave the same counts on the tuning worlds (seed 1600, 800 worlds): the bounds, not the gain, decide"}
   N1: {value: -0.010, unit: m/s^2, note: "as navigation.yaml N1 (the same level in every controller) (issue 5 tuning: was -0.050)"}
   P5E: {value: 0.045, unit: m/s^2, note: "E level of P5: half (issue 5 tuning: was 0.0425)"}
   P4E: {value: 0.040, unit: m/s^2, note: "E level of P4: half (issue 5 tuning: was 0.035)"}
@@ -127,7 +127,7 @@ inputs:
       L: {shape: right_shoulder, a: DT_M, b: DT_L}
 
 signals:
-  theta_fault: {unit: deg}
+  theta_fault: {unit: deg, description: "fault azimuth, robot frame: the beside-obstacle columns steer toward it (issue 10)"}
   pass_side: {unit: "1"}        # +1 / -1: pass the obstacle on its left / right (see description; issue 10)
 
 outputs:
@@ -145,15 +145,38 @@ rules:
 
 tables:
   # ---- steering ---------------------------------------------------------------------
+  # Columns MP, MN, HP, HN: the obstacle is beside the robot (30 deg or more off the
+  # heading). Departure from Table 3 (issue 10, the stalls that remained on generated
+  # worlds): the paper turns away from such an obstacle (MP -L1, MN +L1) or goes straight
+  # (HP, HN 0), whatever the fault's direction. Near the fault the obstacle (a pillar or a
+  # walker that stopped there) keeps the necessity High (it lies toward the fault: Table 8's
+  # block), the robot stays in avoidance, and turning away from an obstacle beside the
+  # fault turned it into the fault's wall at an angle 0.4-1 m off the fault, where
+  # equipment protection stops it for good (no reverse gear): on the tuning worlds (seed
+  # 1600, 200 per family) most static, moving and mixed failures were such stalls. Now
+  # these columns steer toward the fault (K_SEEK * theta_fault, at most L3), never turning
+  # toward the obstacle's side by more than L1 (HP, HN: the obstacle abeam or behind) or at
+  # all (MP, MN: ahead of abeam):
+  # - far from equipment (rows F, M) MP and MN keep at least the paper's L1 away from the
+  #   obstacle and turn harder when the fault is that way (there, going straight past an
+  #   obstacle beside instead of turning away from it met multi-2's cart, which is crossing
+  #   behind the pillar: a robot avoiding the pillar does not see the cart, and it stood
+  #   3.6 cm from it);
+  # - near equipment (rows N, VN) MP and MN may go straight (0) when the fault lies on the
+  #   obstacle's side, so that the robot reaches the fault past the obstacle instead of
+  #   being turned into the wall.
+  # Measured (800 tuning worlds each of seeds 1600 and 1700, 200 per family; clean success,
+  # before -> after): static 180 -> 186 and 177 -> 183, moving 160 -> 162 and 150 -> 154,
+  # mixed 142 -> 152 and 142 -> 149; navigation unchanged; no contact added.
   - name: Table 3 (PC level)
     output: steering
     given: {breached: PC}
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:   # the paper's two rows now have the same cells (one pass_side for both; see description)
       - when: {d_boundary: [F, M]}
-        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "min(-L1, max(-L3, K_SEEK * theta_fault))", MN: "max(L1, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(L1, K_SEEK * theta_fault))", HN: "max(-L1, min(L3, K_SEEK * theta_fault))"}
+        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "min(-L1, max(-L3, K_SEEK * theta_fault))", MN: "max(L1, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(0, K_SEEK * theta_fault))", HN: "max(0, min(L3, K_SEEK * theta_fault))"}
       - when: {d_boundary: [N, VN]}
-        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "max(-L3, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(L1, K_SEEK * theta_fault))", HN: "max(-L1, min(L3, K_SEEK * theta_fault))"}
+        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "max(-L3, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(0, K_SEEK * theta_fault))", HN: "max(0, min(L3, K_SEEK * theta_fault))"}
 
   - name: Table 3 (E level, enhanced)
     output: steering
@@ -161,9 +184,9 @@ tables:
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
       - when: {d_boundary: [F, M]}
-        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "min(-L1E, max(-L3E, K_SEEK * theta_fault))", MN: "max(L1E, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(L1, K_SEEK * theta_fault))", HN: "max(-L1, min(L3E, K_SEEK * theta_fault))"}
+        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "min(-L1E, max(-L3E, K_SEEK * theta_fault))", MN: "max(L1E, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(0, K_SEEK * theta_fault))", HN: "max(0, min(L3E, K_SEEK * theta_fault))"}
       - when: {d_boundary: [N, VN]}
-        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "max(-L3E, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(L1, K_SEEK * theta_fault))", HN: "max(-L1, min(L3E, K_SEEK * theta_fault))"}
+        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "max(-L3E, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(0, K_SEEK * theta_fault))", HN: "max(0, min(L3E, K_SEEK * theta_fault))"}
 
   # ---- traction ---------------------------------------------------------------------
   # The paper's row "VN, S/M" is written as two rows (one per label, same cells) so that
@@ -208,14 +231,14 @@ surfaces:
     output: steering
     x: theta_obs
     y: breached
-    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0}
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0}
   - name: Table 3 steering over obstacle bearing and boundary distance (passing on the left)
     output: steering
     x: theta_obs
     y: d_boundary
-    fixed: {breached: 0.6, delta_theta: 120.0, pass_side: 1.0}
+    fixed: {breached: 0.6, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0}
   - name: Tables 4 and E-level traction over obstacle bearing and breached level
     output: traction
     x: theta_obs
     y: breached
-    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0}
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0}

@@ -18,6 +18,7 @@ import pytest
 
 import fuzzyspec
 from fuzzy_diag.scenarios.controller import AVOID_DYNAMIC, NAVIGATION
+from fuzzy_diag.scenarios.prepare import prepare
 from fuzzy_diag.scenarios.runner import run
 from fuzzy_diag.scenarios.world import load_world
 
@@ -142,10 +143,17 @@ def test_7_the_mode_does_not_chatter():
 
 
 # -- stalls (issue 10, branch arrive): a robot stopped at the boundary away from the fault --------
+# The turning lock the controllers had when stall A was found (navigation L6 and the stage's
+# LOCK_DEG, 25 deg): at today's 26.5 deg the robot of this world turns away before the
+# boundary and never meets the steep wall that the creep-out rule is about.
+STALL_A_LOCK = ["rules.navigation.constants.L6=25", "rules.equipment_protection.constants.LOCK_DEG=25"]
+
+
 def test_stall_a_protection_lets_the_robot_creep_out_while_it_turns_it_away():
     """The stage's own turn-away counts as turning away: the robot is not braked to a stop
     while protection steers it off an oblique wall (stalled 126 cm from the fault before)."""
-    result = run_world("stall_a_braked_while_turning_away")
+    prepared = prepare(WORLDS / "stall_a_braked_while_turning_away.yaml", STALL_A_LOCK)
+    result = run(prepared.world, hierarchy=prepared.hierarchy)
     assert_clean(result)
     crept = [s for s in result.samples
              if s.decision.d_boundary == 0.0 and 55.0 <= abs(s.decision.theta_boundary) <= 75.0
@@ -201,3 +209,60 @@ def test_10_behind_a_slow_walker_the_robot_still_reaches_the_fault():
     # stalled 0.57 m from the fault before the fixes of this section; the swerving itself
     # (10 mode switches) remains: see the world file's header
     assert_clean(run_world("10_swerves_behind_a_slow_walker"))
+
+
+# -- stalls found on the tuning worlds of seed 1600 (issue 10, second session) ---------------
+def _paper_beside_cells() -> list[str]:
+    """--set items that put the paper's Table 3 cells back in the beside columns (MP -L1,
+    MN +L1, HP 0, HN 0) of both steering tables, both rows."""
+    items = []
+    for table, l1 in (("Table 3 (PC level)", "L1"), ("Table 3 (E level, enhanced)", "L1E")):
+        for row in (0, 1):
+            cells = f"rules.static_avoidance.tables.{table}.rows.{row}.cells"
+            items += [f"{cells}.MP=-{l1}", f"{cells}.MN=+{l1}", f"{cells}.HP=0", f"{cells}.HN=0"]
+    return items
+
+
+def _run_with(name: str, items: list[str]):
+    prepared = prepare(WORLDS / f"{name}.yaml", items)
+    return run(prepared.world, hierarchy=prepared.hierarchy)
+
+
+def test_11_beside_an_obstacle_near_the_fault_the_robot_steers_for_the_fault():
+    """With a pillar beside the fault's approach, static avoidance steers toward the fault
+    (never toward the pillar's side) instead of turning away from the pillar into the wall."""
+    with_paper_cells = _run_with("11_turns_away_into_the_faults_wall", _paper_beside_cells())
+    assert with_paper_cells.metrics["outcome"] == "stalled"        # the failure, reproduced
+    assert with_paper_cells.metrics["final_fault_distance_m"] > 0.5
+    result = run_world("11_turns_away_into_the_faults_wall")
+    assert_clean(result)
+    beside = [s.decision for s in result.samples if s.decision.mode == "avoid_static"
+              and 60.0 <= abs(s.decision.assessments[0].theta_obs) <= 120.0]   # MP/MN/HP/HN alone from 60 deg
+    assert beside, "the pillar was never beside the robot in avoidance"
+    # What static avoidance asked for on those steps (equipment protection, which comes
+    # after it, may still turn the robot off the wall): pass_side is not read there.
+    fis = fuzzyspec.load(RULEBASES / "static_avoidance.yaml")
+    asked = fis.evaluate({
+        "breached": np.array([d.assessments[0].breached for d in beside]),
+        "theta_obs": np.array([d.assessments[0].theta_obs for d in beside]),
+        "d_boundary": np.array([d.d_boundary for d in beside]),
+        "delta_theta": np.array([d.delta_theta for d in beside]),
+        "theta_fault": np.array([d.theta_fault for d in beside]),
+        "pass_side": np.ones(len(beside)),
+    })["steering"]
+    pillar_side = np.sign([d.assessments[0].theta_obs for d in beside])
+    fault = np.array([d.theta_fault for d in beside])
+    assert np.all(asked * pillar_side <= 1e-9)                     # never toward the pillar
+    away = fault * pillar_side < -5.0                              # the fault on the far side
+    assert np.any(away) and np.all(asked[away] * np.sign(fault[away]) > 0.0)   # there: toward the fault
+
+
+def test_12_a_turn_away_from_a_wall_uses_the_whole_lock():
+    """The turn the fairness check promises (the steering lock) is the turn the controller
+    makes: at 25 deg the robot met the boundary mid-turn and stalled."""
+    short = _run_with("12_turns_short_of_the_lock", STALL_A_LOCK)
+    assert short.metrics["outcome"] == "stalled"                   # the failure, reproduced
+    result = run_world("12_turns_short_of_the_lock")
+    assert_clean(result)
+    lock = math.degrees(result.world.profile.max_steering_rad)
+    assert max(abs(s.steering) for s in result.samples[:200]) >= math.radians(lock - 0.1)

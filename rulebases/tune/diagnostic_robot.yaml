@@ -2,46 +2,63 @@
 schema_version: 1
 name: diagnostic_robot
 description: >-
-  Tunes the diagnostic robot's navigation (every constant of navigation.yaml: steering,
-  traction and braking levels, the d_boundary and delta_theta breakpoints) and the
-  switching threshold on generated worlds of all four families, and checks the result on
-  held-out worlds nobody tuned on. Most failures of the hand-tuned files on random worlds
-  are equipment contacts while approaching a wall at a random heading, which is
-  navigation's business. The paper's Section 6 scenarios are in the training suite so that
-  what the random worlds teach does not cost the paper's goals. A modest budget (10
-  generations of 8 on 33 worlds) for a 2-core machine with --jobs 2; raise generations
-  and the suites for a real study. Seeds: training 2000 (2000-4999 are for tuning); held-out 4000
-  (seeds from 5000 are kept for final reports: do not tune or select on them).
+  Tunes the diagnostic robot's avoidance and arrival on generated worlds of all four
+  families and checks the result on held-out worlds nobody tuned on. What is tuned is
+  what the remaining failures of the hand-tuned files point at (issue 10's held-out
+  table: most failures are stalls at the protection boundary after an avoidance
+  manoeuvre, a few obstacle contacts): static avoidance's steering levels and its
+  breached-level breakpoints, navigation's turning ladder and its square-approach
+  (Arrival) constants, the switching thresholds, the static safety radius's sensor
+  margin and the clearance the dodge asks for. Equipment protection is not tuned: it is
+  the backstop that no candidate may weaken. The paper's Section 6 scenarios are in the
+  training suite so that what the random worlds teach does not cost the paper's goals
+  (tuned on random worlds alone, an earlier run of this file lost five of them).
+  Budget for a 2-core machine with --jobs 2: 12 generations of 10 on 177 worlds; raise it
+  for a real study. Seeds: training 2000 and held-out 4000 (2000-4999 are for tuning;
+  seeds from 5000 are kept for final reports: do not tune or select on them).
 
 hierarchy: builtin:diagnostic_robot
 
 parameters:
-  # Every constant of navigation.yaml within +-30 % of its hand-tuned value, but for two:
-  # L6 may not pass the steering lock (26.57 deg, the output's range), and D_VN = 0 has
-  # empty relative bounds (a constant at 0 would be left out of "all": the report's notes
-  # would say so), so both are named with bounds of their own.
-  - {file: navigation, constants: all, relative: 0.3, exclude: [L6, D_VN]}
-  - {file: navigation, constant: L6, min: 20.0, max: 26.5}
-  - {file: navigation, constant: D_VN, min: 0.0, max: 0.05}
-  # The necessity above which the robot avoids (paper: T_avoid = 0.5).
-  - {hierarchy: switching.avoid_threshold, min: 0.4, max: 0.6}
+  # Static avoidance: the turning ladder (L3E stays at the lock) and where its E, PC and S
+  # levels begin (breached = d_obs / R_safe).
+  - {file: static_avoidance, constant: L1, relative: 0.3}
+  - {file: static_avoidance, constant: L2, relative: 0.3}
+  - {file: static_avoidance, constant: L3, min: 18.0, max: 26.5}
+  - {file: static_avoidance, constant: L1E, relative: 0.3}
+  - {file: static_avoidance, constant: L2E, relative: 0.25}
+  - {file: static_avoidance, constant: B_PC, min: 0.45, max: 0.8}
+  - {file: static_avoidance, constant: B_S, min: 1.1, max: 1.7}
+  # Navigation: the turning ladder below the lock (L6 stays at the lock), and the arrival.
+  - {file: navigation, constant: L1, relative: 0.3}
+  - {file: navigation, constant: L2, relative: 0.3}
+  - {file: navigation, constant: L3, relative: 0.25}
+  - {file: navigation, constant: L4, relative: 0.2}
+  - {file: navigation, constant: L5, min: 19.0, max: 26.0}
+  - {file: navigation, constant: D_APPROACH, min: 0.4, max: 0.8}
+  - {file: navigation, constant: D_AWAY, min: 0.85, max: 1.4}
+  - {file: navigation, constant: K_ARRIVE, min: 0.6, max: 1.6}
+  # Switching (release below avoid by construction: the ranges do not overlap) and sizes.
+  - {hierarchy: switching.avoid_threshold, min: 0.45, max: 0.6}
+  - {hierarchy: switching.release_threshold, min: 0.3, max: 0.44}
+  - {hierarchy: safety_boundary.sensor_error_m, min: 0.25, max: 0.45}
+  - {hierarchy: moving_obstacles.dodge_clearance_m, min: 0.07, max: 0.16}
 
 constraints:
-  keep_term_order: true          # the d_boundary and delta_theta terms keep their order
+  keep_term_order: true          # breached's E, PC, S and d_boundary's terms keep their order
   increasing:                    # the ladders stay ladders
-    - [navigation.L1, navigation.L2, navigation.L3, navigation.L4, navigation.L5, navigation.L6]
-    - [navigation.P1, navigation.P2, navigation.P3, navigation.P4, navigation.P5, navigation.P6]
-    - [navigation.N4, navigation.N3, navigation.N2, navigation.N1]
+    - [static_avoidance.L1, static_avoidance.L2, static_avoidance.L3]
+    - [static_avoidance.L1E, static_avoidance.L2E]
+    - [navigation.L1, navigation.L2, navigation.L3, navigation.L4, navigation.L5]
+    - [navigation.D_APPROACH, navigation.D_AWAY]
   repair_penalty: 1.0
 
 train:
   generated:
-    - {family: navigation, seed: 2000, n: 4}
-    - {family: static, seed: 2000, n: 4}
-    - {family: moving, seed: 2000, n: 4}
-    - {family: mixed, seed: 2000, n: 4}
-  # The paper's Section 6 scenarios train too: tuned on random worlds alone, an earlier run
-  # of this file cut held-out contacts by half but lost five of the paper's goals.
+    - {family: navigation, seed: 2000, n: 40}
+    - {family: static, seed: 2000, n: 40}
+    - {family: moving, seed: 2000, n: 40}
+    - {family: mixed, seed: 2000, n: 40}
   scenarios: [builtin:paper/nav-a, builtin:paper/nav-b, builtin:paper/nav-c, builtin:paper/nav-d,
               builtin:paper/nav-e, builtin:paper/nav-f, builtin:paper/static-1, builtin:paper/static-2,
               builtin:paper/static-3, builtin:paper/moving-1, builtin:paper/moving-2, builtin:paper/moving-3,
@@ -50,10 +67,10 @@ train:
 
 validation:                      # held out: never seen by the optimiser
   generated:
-    - {family: navigation, seed: 4000, n: 25}
-    - {family: static, seed: 4000, n: 25}
-    - {family: moving, seed: 4000, n: 25}
-    - {family: mixed, seed: 4000, n: 25}
+    - {family: navigation, seed: 4000, n: 50}
+    - {family: static, seed: 4000, n: 50}
+    - {family: moving, seed: 4000, n: 50}
+    - {family: mixed, seed: 4000, n: 50}
 
 objective:
   # Counted first: one more contact always costs more than any change of the terms below.
@@ -68,7 +85,7 @@ objective:
 
 optimiser:
   method: cma_es
-  generations: 10
-  population: 8
+  generations: 12
+  population: 10
   seed: 2000
   sigma: 0.25
