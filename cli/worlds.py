@@ -114,6 +114,10 @@ def evaluate_command(
         GALLERY_PER_FAMILY, "--gallery", metavar="N",
         help="Trajectory panels of at most N failures per family, the first N by world name (each is one more run "
              "and a drawing); 0: none."),
+    overrides: list[str] = typer.Option(
+        [], "--set", "-s",
+        help="Change a value in every world, PATH=VALUE (repeat): a world field (controller.hierarchy=my/h.yaml), "
+             "hierarchy.PATH or rules.ROLE.PATH (docs/workflow.md)."),
 ) -> None:
     """Run every world below DIR; per family: arrival, clean success, collisions, ... with 95 % intervals."""
     from fuzzy_diag.scenarios import evaluate
@@ -126,7 +130,11 @@ def evaluate_command(
     paths = evaluate.find_worlds(directory)
     if not paths:
         raise BadInput(f"{directory}: no world files (*.yaml) in it or below it")
-    worlds = evaluate.load_suite(paths, controller.value if controller else None)
+    for item in overrides:
+        if "=" not in item:
+            raise typer.BadParameter(f"expected PATH=VALUE, got {item!r}", param_hint="--set")
+    worlds = evaluate.load_suite(paths, controller.value if controller else None, overrides)
+    controllers = evaluate.suite_controllers(worlds, overrides)
     kinds = Counter(w.spec.controller.kind for w in worlds)
     if kinds.get("mpc"):
         _need_scipy()
@@ -137,8 +145,9 @@ def evaluate_command(
     with progress_bar(len(worlds), f"evaluating {len(worlds)} worlds", quiet) as bar:
         with cluster_errors():
             runs = evaluate.run_worlds(worlds, jobs=jobs, root=directory, gallery=gallery, on_progress=bar.update,
-                                       scheduler=scheduler)
+                                       scheduler=scheduler, controllers=controllers)
     conditions = {"directory": str(directory), "n": len(runs), "jobs": jobs, "scheduler": scheduler, "gallery": gallery,
+                  "set": list(overrides),
                   "controller": ", ".join(f"{k} ({v})" for k, v in sorted(kinds.items())),
                   "wall_s": time.perf_counter() - begun}
     files = evaluate.write_outputs(runs, folder, directory, conditions)

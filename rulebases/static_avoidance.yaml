@@ -154,9 +154,10 @@ tables:
   # fault turned it into the fault's wall at an angle 0.4-1 m off the fault, where
   # equipment protection stops it for good (no reverse gear): on the tuning worlds (seed
   # 1600, 200 per family) most static, moving and mixed failures were such stalls. Now
-  # these columns steer toward the fault (K_SEEK * theta_fault, at most L3), never turning
-  # toward the obstacle's side by more than L1 (HP, HN: the obstacle abeam or behind) or at
-  # all (MP, MN: ahead of abeam):
+  # these columns steer toward the fault (K_SEEK * theta_fault, at most L3) but never toward
+  # the obstacle's side (allowing HP/HN, the obstacle abeam or behind, up to L1 toward it won
+  # 1-4 worlds per family more, but turns the robot's side into an obstacle that overtook it
+  # and stopped beside it: failure mode 6's world):
   # - far from equipment (rows F, M) MP and MN keep at least the paper's L1 away from the
   #   obstacle and turn harder when the fault is that way (there, going straight past an
   #   obstacle beside instead of turning away from it met multi-2's cart, which is crossing
@@ -165,9 +166,9 @@ tables:
   # - near equipment (rows N, VN) MP and MN may go straight (0) when the fault lies on the
   #   obstacle's side, so that the robot reaches the fault past the obstacle instead of
   #   being turned into the wall.
-  # Measured (800 tuning worlds each of seeds 1600 and 1700, 200 per family; clean success,
-  # before -> after): static 180 -> 186 and 177 -> 183, moving 160 -> 162 and 150 -> 154,
-  # mixed 142 -> 152 and 142 -> 149; navigation unchanged; no contact added.
+  # Measured on tuning worlds (seed 1600, 200 per family; clean success, with navigation's
+  # L6 at the lock in both): static 182 -> 185, moving 164 -> 167, mixed 145 -> 151,
+  # navigation unchanged, no contact added.
   - name: Table 3 (PC level)
     output: steering
     given: {breached: PC}

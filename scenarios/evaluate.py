@@ -41,6 +41,8 @@ import numpy as np
 from fuzzyspec.errors import SpecError
 from fuzzyspec.output_files import OutputFolder
 
+from .hierarchy import Hierarchy
+from .prepare import Overrides, controller_for
 from .world import World, load_world
 
 Z_95 = 1.959964   # two-sided 95 % normal quantile, for the Wilson score interval
@@ -81,9 +83,10 @@ def find_worlds(directory: str | Path) -> list[Path]:
     return sorted(p for p in root.rglob("*.yaml") if p.is_file())
 
 
-def load_suite(paths: Iterable[Path], controller: str | None = None) -> list[World]:
-    """Load every world (``controller`` sets ``controller.kind``); all problems raised together."""
-    overrides = (f"controller.kind={controller}",) if controller else ()
+def load_suite(paths: Iterable[Path], controller: str | None = None, items: Sequence[str] = ()) -> list[World]:
+    """Load every world (``controller`` sets ``controller.kind``; ``items`` are ``--set``
+    items, of which the world's own apply here); all problems raised together."""
+    overrides = ((f"controller.kind={controller}",) if controller else ()) + Overrides.split(items).world
     worlds, problems = [], []
     for path in paths:
         try:
@@ -93,6 +96,16 @@ def load_suite(paths: Iterable[Path], controller: str | None = None) -> list[Wor
     if problems:
         raise SpecError(problems)
     return worlds
+
+
+def suite_controllers(worlds: Sequence[World], items: Sequence[str] = ()) -> list[Hierarchy] | None:
+    """Each world's compiled hierarchy with the controller's ``--set`` items (hierarchy.…,
+    rules.ROLE.…) applied, compiled once per distinct hierarchy; None when there are none
+    (each world then runs its own)."""
+    controller_items = Overrides.split(items).controller
+    if not controller_items:
+        return None
+    return [controller_for(w, controller_items) for w in worlds]
 
 
 def family_and_kind(world: World, root: Path | None = None) -> tuple[str, str]:
@@ -114,14 +127,16 @@ def not_clean(metrics: dict) -> bool:
 
 def run_worlds(worlds: Sequence[World], *, jobs: int = 1, root: Path | None = None,
                panel_when: Callable[[dict], bool] | None = not_clean, gallery: int | None = None,
-               on_progress: Callable[[int], None] | None = None, scheduler: str | None = None) -> list[WorldRun]:
+               on_progress: Callable[[int], None] | None = None, scheduler: str | None = None,
+               controllers: Sequence[Hierarchy] | None = None) -> list[WorldRun]:
     """Run every world to its end (:func:`.batch.run_worlds`: lockstep chunks, here, in
     ``jobs`` worker processes or on the Dask ``scheduler``); results in the order given.
     ``panel_when(metrics)`` says which runs may get a trajectory panel (PNG), at most
     ``gallery`` per family (:func:`gallery_choice`; None: all): those worlds run once
     more, together, with their samples kept (the same runs, bit for bit). A world's
     ``wall_s`` is its chunk's wall time shared out by steps (lockstep worlds run together).
-    ``on_progress(n)`` after each chunk of n worlds."""
+    ``on_progress(n)`` after each chunk of n worlds; ``controllers``: one compiled
+    hierarchy per world (:func:`suite_controllers`), else each world's own."""
     from .batch import run_worlds as run_many
 
     chunk_walls: list[tuple[int, float]] = []
@@ -134,7 +149,7 @@ def run_worlds(worlds: Sequence[World], *, jobs: int = 1, root: Path | None = No
         if on_progress:
             on_progress(n)
 
-    results = run_many(worlds, jobs=jobs, scheduler=scheduler, on_chunk=chunk_done)
+    results = run_many(worlds, controllers=controllers, jobs=jobs, scheduler=scheduler, on_chunk=chunk_done)
     walls = _shared_walls(results, chunk_walls)
     wanted = [k for k, r in enumerate(results) if panel_when is not None and panel_when(r.metrics)]
     shown = gallery_choice([(family_and_kind(worlds[k], root)[0], results[k].metrics["scenario"], str(worlds[k].source))
@@ -378,7 +393,8 @@ def report_markdown(runs: Sequence[WorldRun], root: Path, conditions: dict) -> s
     summaries = {f: summarise(g) for f, g in groups.items()}
     lines = ["# Evaluation", "",
              f"{conditions['n']} worlds from `{conditions['directory']}`, controller {conditions['controller']}, "
-             f"{where_run(conditions)}, {conditions['wall_s']:.0f} s wall time.", "",
+             f"{where_run(conditions)}, {conditions['wall_s']:.0f} s wall time"
+             + (f"; with --set {', '.join(conditions['set'])}" if conditions.get("set") else "") + ".", "",
              "Rates with their 95 % Wilson score intervals (in parentheses, %). *Arrived*: stopped with the "
              "front centre within the arrive radius, no contact. *Clean success*: arrived with ≥ 5 cm between the "
              "429 × 190 mm footprint and the equipment and every obstacle over the whole run. *Waiting*: time ran "

@@ -9,6 +9,7 @@ from typer.testing import CliRunner
 
 from fuzzy_diag.cli.main import app
 from fuzzy_diag.scenarios import evaluate, generate, runner
+from fuzzy_diag.scenarios.prepare import prepare
 from fuzzy_diag.scenarios.world import load_world
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "scenarios" / "examples"
@@ -189,3 +190,37 @@ def test_the_path_is_drawn_as_one_line_per_stretch_in_one_mode():
     # the last sample only ends the previous step's segment
     assert mode_stretches(steps) == [(0, 1), (2, 4)]
     assert mode_stretches(steps[:2]) == [(0, 0)] and mode_stretches(steps[:1]) == [] and mode_stretches([]) == []
+
+
+def test_set_changes_the_controller_of_every_world_as_simulate_would(suite, tmp_path):
+    """`evaluate --set rules.ROLE.X=v` runs every world under the changed controller: each row
+    is what `simulate --set` with the same item gives (the shipped hierarchy stopping for
+    good at the first step when navigation's forward levels are all braking)."""
+    items = [f"rules.navigation.constants.P{k}=-0.05" for k in range(1, 7)]
+    out = tmp_path / "out"
+    args = ["evaluate", str(suite / "hand"), "-o", str(out), "--gallery", "0"]
+    result = CliRunner().invoke(app, args + [x for item in items for x in ("--set", item)])
+    assert result.exit_code == 0, result.output
+    rows = {r["file"]: r for r in rows_of(out)}
+    plain = {r["file"]: r for r in rows_of(evaluated_plain(suite, tmp_path))}
+    for name, row in rows.items():
+        prepared = prepare(suite / "hand" / name, items)
+        m = runner.run(prepared.world, hierarchy=prepared.hierarchy).metrics
+        assert row["outcome"] == m["outcome"] and int(row["steps"]) == m["steps"]
+        assert row["outcome"] != plain[name]["outcome"] or row["steps"] != plain[name]["steps"]   # it did change
+    assert "with --set rules.navigation.constants.P1=-0.05" in (out / "report.md").read_text()
+
+
+def evaluated_plain(suite, tmp_path):
+    out = tmp_path / "plain"
+    assert CliRunner().invoke(app, ["evaluate", str(suite / "hand"), "-o", str(out), "--gallery", "0"]).exit_code == 0
+    return out
+
+
+def test_a_bad_set_item_is_refused_before_anything_runs(suite, tmp_path):
+    for item, words in (("rules.navigation.constants.NOPE=1", "NOPE"), ("colour=3", "unknown key 'colour'"),
+                        ("robot.start.x", "PATH=VALUE")):
+        out = tmp_path / item.replace("=", "_")
+        result = CliRunner().invoke(app, ["evaluate", str(suite / "hand"), "-o", str(out), "--set", item])
+        assert result.exit_code != 0 and words in result.output, (item, result.output)
+        assert "Traceback" not in result.output and not out.exists()
