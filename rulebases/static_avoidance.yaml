@@ -38,8 +38,10 @@ description: >-
   written linearly in pass_side (+-1), e.g. SP (L3 - L2)/2 + pass_side (L3 + L2)/2 = -L2 or
   +L3, so that exporters without min/max (fuzzylite) read them;
   the Z cell is the paper's sgn(theta_fault) * L3 whenever the fault lies on the natural
-  side. MP/MN/HP/HN keep the paper's cells. theta_fault and theta_boundary are no longer
-  read here (they enter pass_side).
+  side. MP/MN/HP/HN (the obstacle beside the robot) depart from the paper's cells too
+  (issue 10, second round; reasons and measurements above the tables): they steer toward
+  the fault, never toward the obstacle, so theta_fault is read again, as a signal;
+  theta_boundary is not (it enters pass_side).
 type: takagi_sugeno
 
 operators: {and: product, or: max}

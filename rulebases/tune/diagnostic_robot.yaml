@@ -13,8 +13,9 @@ description: >-
   the backstop that no candidate may weaken. The paper's Section 6 scenarios are in the
   training suite so that what the random worlds teach does not cost the paper's goals
   (tuned on random worlds alone, an earlier run of this file lost five of them).
-  Budget for a 2-core machine with --jobs 2: 12 generations of 10 on 177 worlds; raise it
-  for a real study. Seeds: training 2000 and held-out 4000 (2000-4999 are for tuning;
+  Budget for a 2-core machine with --jobs 2: 8 generations of 10 on 417 worlds (a first
+  run with 40 worlds per family fitted them and gained nothing held out); raise it for a
+  real study. Seeds: training 2000 and held-out 4000 (2000-4999 are for tuning;
   seeds from 5000 are kept for final reports: do not tune or select on them).
 
 hierarchy: builtin:diagnostic_robot
@@ -55,10 +56,10 @@ constraints:
 
 train:
   generated:
-    - {family: navigation, seed: 2000, n: 40}
-    - {family: static, seed: 2000, n: 40}
-    - {family: moving, seed: 2000, n: 40}
-    - {family: mixed, seed: 2000, n: 40}
+    - {family: navigation, seed: 2000, n: 100}
+    - {family: static, seed: 2000, n: 100}
+    - {family: moving, seed: 2000, n: 100}
+    - {family: mixed, seed: 2000, n: 100}
   scenarios: [builtin:paper/nav-a, builtin:paper/nav-b, builtin:paper/nav-c, builtin:paper/nav-d,
               builtin:paper/nav-e, builtin:paper/nav-f, builtin:paper/static-1, builtin:paper/static-2,
               builtin:paper/static-3, builtin:paper/moving-1, builtin:paper/moving-2, builtin:paper/moving-3,
@@ -85,7 +86,7 @@ objective:
 
 optimiser:
   method: cma_es
-  generations: 12
+  generations: 8
   population: 10
   seed: 2000
   sigma: 0.25
