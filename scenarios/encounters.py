@@ -8,7 +8,8 @@ on it in one of four ways (constant velocity from t = 0 until it stops):
 * ``head-on``: comes down the route toward a point beside the start (on a collision
   course with a robot on the route, past one that stands at its start);
 * ``overtaking``: comes from behind the start, beside the route, faster than the robot;
-* ``slow-ahead``: walks ahead the same way, slower than the robot, drifting off the route.
+* ``slow-ahead``: walks ahead the same way, slower than the robot, drifting off the route
+  (and often stops near the fault's approach: see _slow_ahead).
 
 Each drawing returns the obstacle's world-file entry and the drawn values worth
 recording, or a reason (str) when the cell leaves no room for it. Whether the result is
@@ -177,7 +178,10 @@ def _overtaking(rng, route: Route) -> Path:
 
 def _slow_ahead(rng, route: Route) -> Path:
     """From 15–35 % of the way along, the same way, drifting 5–15° off the route: the robot
-    catches up while it still moves, and it does not end on the fault's approach."""
+    catches up while it still moves. It walks to the route's end, so it often stops near
+    the fault's approach (seed 1600: in 73 of 100 slow-ahead worlds its surface ends within
+    0.35 m of the point a square arrival would stop at, where the controller stalls most);
+    fairness.approach_stays_open only asks that some straight approach stays open."""
     fraction = float(rng.uniform(0.15, 0.35))
     start = route.point(fraction, float(rng.uniform(-0.1, 0.1)))
     drift = _side(rng) * float(rng.uniform(5.0, 15.0))
