@@ -102,6 +102,13 @@ def load_rule_file(reference: str) -> fuzzyspec.FuzzySystem:
     return fuzzyspec.load(resolve_rule_file(reference))
 
 
+def check_set_items(items: list[str]) -> None:
+    """``--set`` items of a scenario command are PATH=VALUE (what PATH means is the loader's to say)."""
+    for item in items:
+        if "=" not in item:
+            raise typer.BadParameter(f"expected PATH=VALUE, got {item!r}", param_hint="--set")
+
+
 def parse_assignments(pairs: list[str], option: str = "--set") -> dict[str, str]:
     """``["x=1.0", "y=2"]`` → ``{"x": "1.0", "y": "2"}``; a malformed pair is a usage error."""
     result: dict[str, str] = {}
@@ -363,9 +370,7 @@ def simulate(
     """Run a robot through a scenario under the hierarchical fuzzy controller."""
     from fuzzy_diag.scenarios import catalog, prepare, runner
 
-    for item in overrides:
-        if "=" not in item:
-            raise typer.BadParameter(f"expected PATH=VALUE, got {item!r}", param_hint="--set")
+    check_set_items(overrides)
     try:
         path = catalog.resolve(scenario)
     except LookupError as exc:

@@ -18,7 +18,7 @@ from typing import Optional
 
 import typer
 
-from fuzzy_diag.cli.main import BadInput, fresh_folder, friendly
+from fuzzy_diag.cli.main import BadInput, check_set_items, fresh_folder, friendly
 from fuzzy_diag.cli.reproduce import SCHEDULER_HELP, _check_jobs, _progress, cluster_errors
 from fuzzyspec.output_files import OutputError, OutputFolder
 
@@ -130,9 +130,7 @@ def evaluate_command(
     paths = evaluate.find_worlds(directory)
     if not paths:
         raise BadInput(f"{directory}: no world files (*.yaml) in it or below it")
-    for item in overrides:
-        if "=" not in item:
-            raise typer.BadParameter(f"expected PATH=VALUE, got {item!r}", param_hint="--set")
+    check_set_items(overrides)
     worlds = evaluate.load_suite(paths, controller.value if controller else None, overrides)
     controllers = evaluate.suite_controllers(worlds, overrides)
     kinds = Counter(w.spec.controller.kind for w in worlds)
