@@ -8,8 +8,8 @@ on it in one of four ways (constant velocity from t = 0 until it stops):
 * ``head-on``: comes down the route toward a point beside the start (on a collision
   course with a robot on the route, past one that stands at its start);
 * ``overtaking``: comes from behind the start, beside the route, faster than the robot;
-* ``slow-ahead``: walks ahead the same way, slower than the robot, drifting off the route
-  (and often stops near the fault's approach: see _slow_ahead).
+* ``slow-ahead``: walks ahead the same way, slower than the robot, drifting off the route,
+  and stops SLOW_AHEAD_STOPS_SHORT_M before the route's end (out of the fault's approach).
 
 Each drawing returns the obstacle's world-file entry and the drawn values worth
 recording, or a reason (str) when the cell leaves no room for it. Whether the result is
@@ -31,6 +31,14 @@ CRUISE_MPS = 0.10               # the robot's cruise speed (docs/controller-cont
 TURN_RATE_RADPS = 0.2           # its yaw rate at full lock and cruise speed (0.1 / 0.5 m)
 ROUTE_END_INSET_M = 0.5         # the route ends this far in front of the fault
 EDGE_GAP_M = 0.05               # obstacles keep this far inside the cell and off the walls
+# The slow-ahead walker stops this far before the route's end (along the route; the route
+# ends 0.5 m in front of the fault), out of the fault's square approach, which a car-like
+# robot without a reverse gear makes over its last 0.9 m (navigation.yaml D_APPROACH + the
+# 0.3 m protection margin). Walking on to the route's end it parked on that approach (seed
+# 1600: 73 of 100 surfaces within 0.35 m of the square-arrival point; seed 1800: 53 of 100
+# such worlds not clean, 9 of 100 once it stops short), a blocked goal rather than the
+# catch-up-and-pass this encounter is about (issue 10).
+SLOW_AHEAD_STOPS_SHORT_M = 0.6
 MIN_TRAVEL_M = 0.3              # a "moving" obstacle that can move less than this is redrawn
 
 STATIC_RADIUS_M = (0.10, 0.25)  # the paper's pillar is 0.2 m
@@ -178,15 +186,14 @@ def _overtaking(rng, route: Route) -> Path:
 
 def _slow_ahead(rng, route: Route) -> Path:
     """From 15–35 % of the way along, the same way, drifting 5–15° off the route: the robot
-    catches up while it still moves. It walks to the route's end, so it often stops near
-    the fault's approach (seed 1600: in 73 of 100 slow-ahead worlds its surface ends within
-    0.35 m of the point a square arrival would stop at, where the controller stalls most);
-    fairness.approach_stays_open only asks that some straight approach stays open."""
+    catches up while it still moves. It stops SLOW_AHEAD_STOPS_SHORT_M before the route's
+    end (see there: it used to walk to the end and park on the fault's approach); a route
+    too short to leave MIN_TRAVEL_M of walking is redrawn."""
     fraction = float(rng.uniform(0.15, 0.35))
     start = route.point(fraction, float(rng.uniform(-0.1, 0.1)))
     drift = _side(rng) * float(rng.uniform(5.0, 15.0))
     direction = _rotate(route.along, drift)
-    travel = (1.0 - fraction) * route.length
+    travel = (1.0 - fraction) * route.length - SLOW_AHEAD_STOPS_SHORT_M
     return start, direction, travel, {"along_fraction": round(fraction, 3), "drift_deg": round(drift, 1)}
 
 

@@ -8,7 +8,7 @@ import pytest
 from typer.testing import CliRunner
 
 from fuzzy_diag.cli.main import app
-from fuzzy_diag.scenarios import fairness, generate
+from fuzzy_diag.scenarios import encounters, fairness, generate
 from fuzzy_diag.scenarios.world import load_world, world_from_text
 
 CHECKS = [fairness.fault_is_reachable, fairness.approach_stays_open, fairness.start_is_clear, fairness.can_turn_away,
@@ -156,6 +156,29 @@ def test_encounters_have_their_speeds():
         g = generate.generate_world("moving", 5, i)
         lo, hi = generate.SPEED_MPS[g.kind]
         assert lo - 1e-3 <= math.hypot(*g.world.obstacles[0].velocity(0.0)) <= hi + 1e-3
+
+
+def test_a_slow_walker_comes_to_rest_short_of_the_faults_approach():
+    """Issue 10: walking on to the route's end it parked on the fault's approach, where the
+    robot makes its square arrival; now it stops SLOW_AHEAD_STOPS_SHORT_M (0.6 m) before
+    that end, measured along the route (drifting off it only shortens its progress)."""
+    short, clear = [], []
+    for family in ("moving", "mixed"):
+        for i in range(3, 60, 4):   # world i is slow-ahead when i mod 4 = 3
+            g = generate.generate_world(family, 21, i)
+            assert g.kind == "slow-ahead"
+            w = g.world
+            walker = next(o for o in w.obstacles if o.name == "walker")
+            rest = walker.position(walker.path_times()[-1])
+            route = encounters.route_to(w.start[:2], w.fault, encounters.Cell(w.width, w.height))
+            ux, uy = route.along
+            short.append((route.end[0] - rest[0]) * ux + (route.end[1] - rest[1]) * uy)
+            clear.append(math.dist(rest, w.fault) - walker.radius)
+    assert min(short) >= encounters.SLOW_AHEAD_STOPS_SHORT_M - 1e-6
+    # The route ends 0.5 m in front of the fault, so the walker's surface keeps well off the
+    # arrival pose (centre 0.3 m from the wall, rear 0.51 m): before this change the
+    # closest stood within 0.2 m of the fault.
+    assert min(clear) >= 0.5
 
 
 def test_world_i_of_a_seed_does_not_depend_on_how_many_are_drawn(tmp_path):
