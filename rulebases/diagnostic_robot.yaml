@@ -24,7 +24,19 @@ switching:
   # Hysteresis (issue 10, our design; the paper switches on T_avoid alone). On generated
   # worlds the necessity sat on 0.5 while the robot passed an obstacle and the command
   # flipped between navigation's and avoidance's every step (failure 7).
-  release_threshold: 0.4           # leave avoidance only below 0.4: below the midpoint between Med (1/3) and T_avoid
+  # Leave avoidance only below 0.47. Was 0.4 (below the midpoint between Med, 1/3, and
+  # T_avoid). Issue 10, third round: static avoidance steers by the obstacle alone and does
+  # not see the walls, so every step it keeps after the obstacle is passed can turn the
+  # robot into a wall it then stalls at (the largest class of failures left on the tuning
+  # worlds); navigation and its protection stage do see them. Tuning seeds 1600, 1700,
+  # 1800 (600 worlds per family, generator with the slow walker stopping short), clean
+  # success at 0.40 / 0.43 / 0.45 / 0.47 / 0.49: static 545 / 556 / 561 / 564 / 566,
+  # moving 545 / 547 / 550 / 555 / 554, mixed 505 / 509 / 519 / 522 / 524; navigation 590
+  # throughout; obstacle contacts (mixed) 11 / 11 / 9 / 10 / 8, equipment contacts 0. Mode
+  # switches per run (obstacle families) at the 90th / 99th percentile 4 / 9 at 0.40, 5 / 11
+  # at 0.47, 6 / 13 at 0.50 (no hysteresis band): 0.47 keeps a band and min_dwell_s keeps
+  # the switching to at most one a second (failure 7's test, tests/test_failure_modes.py).
+  release_threshold: 0.47
   min_dwell_s: 1.0                 # and not before 1 s in avoidance (20 steps; a full-lock turn of ~12 deg at 0.05 m/s); entering avoidance is never delayed
 
 moving_obstacles:

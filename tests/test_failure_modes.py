@@ -231,7 +231,10 @@ def _run_with(name: str, items: list[str]):
 def test_11_beside_an_obstacle_near_the_fault_the_robot_steers_for_the_fault():
     """With a pillar beside the fault's approach, static avoidance steers toward the fault
     (never toward the pillar's side) instead of turning away from the pillar into the wall."""
-    with_paper_cells = _run_with("11_turns_away_into_the_faults_wall", _paper_beside_cells())
+    # The failure needs the release threshold it was found with too: leaving avoidance at
+    # 0.47 (issue 10, third round) also hands this robot back to navigation in time.
+    with_paper_cells = _run_with("11_turns_away_into_the_faults_wall",
+                                 _paper_beside_cells() + ["hierarchy.switching.release_threshold=0.4"])
     assert with_paper_cells.metrics["outcome"] == "stalled"        # the failure, reproduced
     assert with_paper_cells.metrics["final_fault_distance_m"] > 0.5
     result = run_world("11_turns_away_into_the_faults_wall")

@@ -40,8 +40,10 @@ parameters:
   - {file: navigation, constant: D_AWAY, min: 0.85, max: 1.4}
   - {file: navigation, constant: K_ARRIVE, min: 0.6, max: 1.6}
   # Switching (release below avoid by construction: the ranges do not overlap) and sizes.
-  - {hierarchy: switching.avoid_threshold, min: 0.45, max: 0.6}
-  - {hierarchy: switching.release_threshold, min: 0.3, max: 0.44}
+  # (issue 10's third round moved release 0.40 -> 0.47 by hand: the earlier range, 0.30-0.44,
+  # did not reach it)
+  - {hierarchy: switching.avoid_threshold, min: 0.49, max: 0.6}
+  - {hierarchy: switching.release_threshold, min: 0.35, max: 0.48}
   - {hierarchy: safety_boundary.sensor_error_m, min: 0.25, max: 0.45}
   - {hierarchy: moving_obstacles.dodge_clearance_m, min: 0.07, max: 0.16}
 
