@@ -177,7 +177,7 @@ def test_a_slow_walker_comes_to_rest_short_of_the_faults_approach():
     assert min(short) >= encounters.SLOW_AHEAD_STOPS_SHORT_M - 1e-6
     # The route ends 0.5 m in front of the fault, so the walker's surface keeps well off the
     # arrival pose (centre 0.3 m from the wall, rear 0.51 m): before this change the
-    # closest stood within 0.2 m of the fault.
+    # closest surface on these seeds was 0.30 m from the fault.
     assert min(clear) >= 0.5
 
 

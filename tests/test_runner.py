@@ -7,11 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from fuzzy_diag.scenarios.runner import TRAJECTORY_COLUMNS, run, run_scenario
 from fuzzy_diag.scenarios.hierarchy import load_hierarchy
+from fuzzy_diag.scenarios.runner import TRAJECTORY_COLUMNS, run, run_scenario
 from fuzzy_diag.scenarios.world import load_world
-
-RULEBASES = Path(__file__).resolve().parent.parent / "rulebases"
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "scenarios" / "examples"
@@ -83,7 +81,7 @@ def test_static_trajectory_logs_urgency_and_priority(static_run):
     avoiding = [r for r in rows if r["mode"] == "avoid_static"]
     # avoidance starts at T_avoid and, with the hierarchy's hysteresis, holds down to release_threshold
     assert avoiding and float(avoiding[0]["necessity"]) >= 0.5
-    release = load_hierarchy(RULEBASES / "diagnostic_robot.yaml").switching.release_threshold
+    release = load_hierarchy(ROOT / "rulebases" / "diagnostic_robot.yaml").switching.release_threshold
     assert all(r["priority_obstacle"] == "pillar" and float(r["necessity"]) >= release for r in avoiding)
     assert all(float(r["necessity"]) < 0.5 for r in rows if r["mode"] == "navigation")
 
