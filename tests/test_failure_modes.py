@@ -175,6 +175,20 @@ def test_stall_b_near_the_fault_wall_the_robot_curves_in_to_meet_it():
     assert_clean(result)
     assert result.metrics["mode_switches"] == 0          # navigation alone did it
 
+
+def test_stall_c_a_robot_at_the_boundary_is_not_braked_for_good_between_brake_and_creep():
+    """The wall 48 deg ahead at the boundary, turning away at full lock: with the old
+    HeadOn-Steep blend (STEEP_DEG 55) the mean of brake and creep stopped the robot there for
+    good; now it creeps out, turning, and reaches the fault clean."""
+    world = WORLDS / "stall_c_stopped_in_the_brake_creep_blend.yaml"
+    old = prepare(world, ["rules.equipment_protection.constants.STEEP_DEG=55"])
+    before = run(old.world, hierarchy=old.hierarchy)
+    assert before.metrics["outcome"] == "stalled"
+    last = before.samples[-1].decision
+    assert last.d_boundary < 0.02 and 45.0 < abs(last.theta_boundary) < 55.0    # Inside, in the blend
+    assert last.steering_deg * math.copysign(1.0, last.theta_boundary) <= -26.0   # turning away, at the lock
+    assert_clean(run_world("stall_c_stopped_in_the_brake_creep_blend"))
+
 # Moving-obstacle causes found on the tuning worlds (seeds 1000-1001), each fixed in
 # dynamic_avoidance.yaml or scenarios/preprocessing.py (the dodge) and tested here.
 def _dodging(result):
@@ -263,7 +277,9 @@ def test_11_beside_an_obstacle_near_the_fault_the_robot_steers_for_the_fault():
 def test_12_a_turn_away_from_a_wall_uses_the_whole_lock():
     """The turn the fairness check promises (the steering lock) is the turn the controller
     makes: at 25 deg the robot met the boundary mid-turn and stalled."""
-    short = _run_with("12_turns_short_of_the_lock", STALL_A_LOCK)
+    # reproduced with the controller it was found with: the 25 deg lock and the old
+    # HeadOn-Steep blend (STEEP_DEG 55; since stall C the robot creeps out of it even at 25 deg)
+    short = _run_with("12_turns_short_of_the_lock", STALL_A_LOCK + ["rules.equipment_protection.constants.STEEP_DEG=55"])
     assert short.metrics["outcome"] == "stalled"                   # the failure, reproduced
     result = run_world("12_turns_short_of_the_lock")
     assert_clean(result)
