@@ -28,7 +28,11 @@ description: >-
   the boundary; on generated worlds robots met the equipment at an angle with the fault
   elsewhere, steered toward it at the suppressed levels and crept into the wall
   (failure 1), and static avoidance, which steers only by the obstacle, drove a robot
-  straight at a wall once the obstacle was beside it.
+  straight at a wall once the obstacle was beside it. Inside the boundary with the
+  equipment shallowly ahead it does so in avoidance too, unless the obstacle is within
+  45 deg of ahead (stall cause D, see the steering rules). A stopped robot must always
+  have a way to move again where moving is safe: no blend of brake and creep may hold it
+  where the creep alone is clean (stall cause C, STEEP_DEG).
 type: takagi_sugeno
 
 operators: {and: product, or: max}
@@ -59,6 +63,8 @@ constants:
   TB_SIDE: {value: 90.0, unit: deg, note: "as navigation.yaml: Front false from 90 deg; Left/Right peak"}
   TB_BACK: {value: 120.0, unit: deg, note: "as navigation.yaml: Back fully true beyond 120 deg"}
   OBS_AHEAD_DEG: {value: 60.0, unit: deg, note: "in avoidance the stage steers only while the obstacle is not ahead: Ahead fully true within 60 deg"}
+  OBS_WAY_DEG: {value: 30.0, unit: deg, note: "inside the boundary with the equipment shallowly ahead (issue 10, stall cause D): an obstacle within 30 deg of ahead is in the way of the turn to parallel (the avoiding controller steers), AheadInTheWay fully true"}
+  OBS_CLEAR_DEG: {value: 45.0, unit: deg, note: "from 45 deg off the heading the obstacle is aside: the turn to parallel (at most 25 deg of heading from a Shallow angle) leaves it beside, so this stage turns the robot to parallel and lets it creep"}
   OBS_BESIDE_DEG: {value: 90.0, unit: deg, note: "Behind fully true from 90 deg: an obstacle abeam or behind cannot be turned into"}
   N_CAP: {value: -0.10, unit: m/s^2, note: "the cap: navigation's hardest brake N4. From 0.05 m/s (the slowest forward level) the robot stops within about 1 cm (v' = a - v / 1 s), from 0.1 m/s within about 3 cm; the footprint is 6.5-8.5 cm from the equipment with its centre on the boundary"}
   P_ESCAPE: {value: 0.05, unit: m/s^2, note: "the most traction allowed while turning away from an oblique wall inside the boundary: P1, the slowest forward level (a creep; the turn's geometry, not its speed, decides the clearance)"}
@@ -98,6 +104,10 @@ inputs:
     terms:
       Ahead:  {shape: trapezoid, a: -OBS_BESIDE_DEG, b: -OBS_AHEAD_DEG, c: OBS_AHEAD_DEG, d: OBS_BESIDE_DEG}
       Behind: {shape: trapezoid, a: OBS_AHEAD_DEG, b: OBS_BESIDE_DEG, c: 270, d: 300}   # 270 = -90, 300 = -60 once wrapped
+      # A second partition, for a shallow wall inside the boundary (issue 10, stall cause D)
+      AheadInTheWay:    {shape: trapezoid, a: -OBS_CLEAR_DEG, b: -OBS_WAY_DEG, c: OBS_WAY_DEG, d: OBS_CLEAR_DEG}
+      AheadAsideLeft:   {shape: trapezoid, a: OBS_WAY_DEG, b: OBS_CLEAR_DEG, c: OBS_AHEAD_DEG, d: OBS_BESIDE_DEG}
+      AheadAsideRight:  {shape: trapezoid, a: -OBS_BESIDE_DEG, b: -OBS_AHEAD_DEG, c: -OBS_CLEAR_DEG, d: -OBS_WAY_DEG}
   delta_theta:
     unit: deg
     range: {min: 0, max: 180}
@@ -137,8 +147,32 @@ rules:
   # ahead-left into the obstacle; the traction cap below still holds it off the
   # equipment). With the obstacle abeam or behind, the stage steers as in navigation
   # (static avoidance steers 0 for an obstacle beside, and drove a robot onto a wall).
-  - if: {theta_obs: Ahead}
+  # Issue 10, stall cause D (our design): inside the boundary with the equipment shallowly
+  # ahead (65-90 deg off the heading) and the obstacle aside (45 deg or more off, still
+  # "Ahead" here), the stage steers the robot to parallel and lets it creep (traction rules
+  # below): the robot was caught between a wall on one side and an obstacle on the other,
+  # the fault ahead between them; static avoidance steered for the fault (toward the wall),
+  # this stage judged the traction by that request and braked, and a stopped robot never
+  # moved again (on the tuning seeds 1600-1800, 11 of 2,400 worlds; all 11 now arrive clean
+  # with no contact added). From a Shallow angle the turn to parallel is at most 25 deg of
+  # heading: it leaves an obstacle 45 deg or more off the heading beside the robot. The same
+  # rule at Steep angles (a turn of up to 40 deg) won 4 more worlds but turned 2 robots into
+  # the obstacle aside (stalls became collisions), so Steep keeps the old rule.
+  # Sum over the tuning seeds, OBS_WAY_DEG / OBS_CLEAR_DEG 15/30, 30/45, 45/60: static
+  # 568 / 568 / 567, moving 560 / 560 / 560, mixed 534 / 534 / 533, obstacle contacts
+  # 17 / 16 / 16 (16 before).
+  - if: {theta_obs: Ahead, d_boundary: Outside}
     then: {steering: steering_in}
+  - if: {theta_obs: Ahead, d_boundary: Inside, theta_boundary: [HeadOn, SteepLeft, SteepRight, Clear]}
+    then: {steering: steering_in}
+  - if: {theta_obs: AheadInTheWay, d_boundary: Inside, theta_boundary: [ShallowLeft, ShallowRight]}
+    then: {steering: steering_in}
+  - if: {theta_obs: [AheadAsideLeft, AheadAsideRight], d_boundary: Inside, theta_boundary: ShallowLeft}
+    then: {steering: "min(steering_in, max(-LOCK_DEG, ALIGN_GAIN * (theta_boundary - TB_SIDE)))"}
+    note: "equipment shallowly front-left, the obstacle aside: turn to parallel at least (stall cause D)"
+  - if: {theta_obs: [AheadAsideLeft, AheadAsideRight], d_boundary: Inside, theta_boundary: ShallowRight}
+    then: {steering: "max(steering_in, min(LOCK_DEG, ALIGN_GAIN * (theta_boundary + TB_SIDE)))"}
+    note: "mirror of the rule above"
   - if: {theta_obs: Behind, theta_boundary: Front, d_boundary: Beyond}
     then: {steering: steering_in}
   - if: {theta_obs: Behind, theta_boundary: Front, d_boundary: Reach, delta_theta: NotL}
@@ -197,8 +231,11 @@ rules:
   - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: Behind, delta_theta: L}
     then: {traction: "min(traction_in, P_ESCAPE)"}
     note: "equipment shallowly front-left, this stage turning the robot away from it: creep out"
-  - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: Ahead}
+  - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: AheadInTheWay}
     then: {traction: "min(traction_in, N_CAP)"}
+  - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: [AheadAsideLeft, AheadAsideRight]}
+    then: {traction: "min(traction_in, P_ESCAPE)"}
+    note: "the obstacle aside (45 deg or more off the heading): this stage turns the robot to parallel, creep out (stall cause D)"
   - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: Behind, delta_theta: NotL}
     then: {traction: "min(traction_in, N_CAP)"}
   - if: {d_boundary: Inside, theta_boundary: SteepRight, steering_in: HardLeft}
@@ -217,8 +254,11 @@ rules:
   - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: Behind, delta_theta: L}
     then: {traction: "min(traction_in, P_ESCAPE)"}
     note: "equipment shallowly front-right, this stage turning the robot away from it: creep out"
-  - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: Ahead}
+  - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: AheadInTheWay}
     then: {traction: "min(traction_in, N_CAP)"}
+  - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: [AheadAsideLeft, AheadAsideRight]}
+    then: {traction: "min(traction_in, P_ESCAPE)"}
+    note: "the obstacle aside (45 deg or more off the heading): this stage turns the robot to parallel, creep out (stall cause D)"
   - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: Behind, delta_theta: NotL}
     then: {traction: "min(traction_in, N_CAP)"}
 

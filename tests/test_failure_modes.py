@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 import fuzzyspec
 from fuzzy_diag.scenarios.controller import AVOID_DYNAMIC, NAVIGATION
@@ -189,6 +190,65 @@ def test_stall_c_a_robot_at_the_boundary_is_not_braked_for_good_between_brake_an
     assert last.steering_deg * math.copysign(1.0, last.theta_boundary) <= -26.0   # turning away, at the lock
     assert_clean(run_world("stall_c_stopped_in_the_brake_creep_blend"))
 
+def _protection_before_stall_d() -> list[str]:
+    """--set items that give equipment_protection.yaml its rules from before stall cause D:
+    the rules for an obstacle aside (AheadAside*) act as the ones for an obstacle in the way
+    (pass the controller's steering; brake unless it turns away)."""
+    doc = yaml.safe_load((RULEBASES / "equipment_protection.yaml").read_text())
+    items = []
+    for i, rule in enumerate(doc["rules"]):
+        if "AheadAside" in str(rule["if"]):
+            output = "steering" if "steering" in rule["then"] else "traction"
+            old = "steering_in" if output == "steering" else "min(traction_in, N_CAP)"
+            items.append(f"rules.equipment_protection.rules.{i}.then.{output}={old}")
+    assert len(items) == 4, items
+    return items
+
+
+def test_stall_d_between_a_shallow_wall_and_an_obstacle_aside_the_robot_creeps_on():
+    """Inside the boundary, the wall nearly parallel on one side, the pillar aside on the
+    other and the fault ahead between them: the robot is turned to parallel and creeps on to
+    the fault (before: braked because static avoidance steered toward the wall; stopped for good)."""
+    world = WORLDS / "stall_d_between_a_shallow_wall_and_an_obstacle.yaml"
+    old = prepare(world, _protection_before_stall_d())
+    before = run(old.world, hierarchy=old.hierarchy)
+    assert before.metrics["outcome"] == "stalled"
+    last = before.samples[-1].decision
+    assert last.d_boundary < 0.02 and 65.0 < abs(last.theta_boundary) < 90.0
+    assert 45.0 < abs(last.assessments[0].theta_obs) < 90.0
+    assert last.theta_boundary * last.assessments[0].theta_obs < 0.0          # wall and obstacle on opposite sides
+    assert_clean(run_world("stall_d_between_a_shallow_wall_and_an_obstacle"))
+
+
+@pytest.mark.parametrize("wall_side", [1.0, -1.0])
+def test_protection_inside_a_shallow_wall_with_the_obstacle_aside_turns_to_parallel_and_creeps(wall_side):
+    """The rule-file property behind stall D: whatever the controller asks (here: toward the
+    wall), with the equipment 75-82 deg off the heading inside the boundary (Shallow alone)
+    and the obstacle 45-60 deg off on either side (aside, and nothing of "Behind"), the stage
+    steers away from the wall and lets the robot creep; with the obstacle within 30 deg of
+    ahead the controller's steering passes and a request toward the wall is braked."""
+    fis = fuzzyspec.load(RULEBASES / "equipment_protection.yaml")
+    rng = np.random.default_rng(11)
+    n = 2_000
+    toward_wall = wall_side * rng.uniform(2.0, 26.0, n)
+    def evaluate(theta_obs):
+        return fis.evaluate({
+            "d_boundary": np.zeros(n),
+            "theta_boundary": wall_side * rng.uniform(75.0, 82.0, n),
+            "delta_theta": rng.uniform(0.0, 180.0, n),
+            "theta_fault": rng.uniform(-30.0, 30.0, n),
+            "theta_obs": theta_obs,
+            "steering_in": toward_wall,
+            "traction_in": np.full(n, 0.08),
+        })
+    aside = evaluate(rng.choice([-1.0, 1.0], n) * rng.uniform(45.0, 60.0, n))
+    assert np.all(aside["steering"] * wall_side < 0.0)                     # away from the wall
+    assert np.all(aside["traction"] > 0.0)                                 # moving: it can turn
+    in_the_way = evaluate(rng.uniform(-30.0, 30.0, n))
+    assert np.allclose(in_the_way["steering"], toward_wall)
+    assert np.all(in_the_way["traction"] < 0.0)
+
+
 # Moving-obstacle causes found on the tuning worlds (seeds 1000-1001), each fixed in
 # dynamic_avoidance.yaml or scenarios/preprocessing.py (the dodge) and tested here.
 def _dodging(result):
@@ -247,8 +307,10 @@ def test_11_beside_an_obstacle_near_the_fault_the_robot_steers_for_the_fault():
     (never toward the pillar's side) instead of turning away from the pillar into the wall."""
     # The failure needs the release threshold it was found with too: leaving avoidance at
     # 0.47 (issue 10, third round) also hands this robot back to navigation in time.
+    # And the protection stage's rules from before stall cause D, which rescue it now as well.
     with_paper_cells = _run_with("11_turns_away_into_the_faults_wall",
-                                 _paper_beside_cells() + ["hierarchy.switching.release_threshold=0.4"])
+                                 _paper_beside_cells() + ["hierarchy.switching.release_threshold=0.4"]
+                                 + _protection_before_stall_d())
     assert with_paper_cells.metrics["outcome"] == "stalled"        # the failure, reproduced
     assert with_paper_cells.metrics["final_fault_distance_m"] > 0.5
     result = run_world("11_turns_away_into_the_faults_wall")
