@@ -45,8 +45,8 @@ constants:
   P5: {value: 0.090, unit: m/s^2, note: "cruise 0.09 m/s (issue 5 tuning: was 0.085)"}
   P3: {value: 0.070, unit: m/s^2, note: "cruise 0.07 m/s (issue 5 tuning: was 0.055)"}
   P2: {value: 0.060, unit: m/s^2, note: "cruise 0.06 m/s (issue 5 tuning: was 0.040)"}
-  NB: {value: -0.05, unit: m/s^2, note: "let it pass: with theta_dodge behind the robot stands back from the obstacle's path, so braking is safe; from 0.07 m/s it stops in about 1 s and 3 cm (issue 10; the old Table 7's N1 = -0.01 barely slowed the robot)"}
-  NBE: {value: -0.10, unit: m/s^2, note: "E level of NB: twice the braking (as navigation's hardest brake N4)"}
+  NB: {value: -0.10, unit: m/s^2, note: "let it pass: with theta_dodge behind the robot stands back from the obstacle's path, so braking is safe. Issue 10, fifth round (was -0.05): stopping sooner stops farther from the path; from 0.07 m/s the robot now stops in 0.5 s and 1.7 cm (was 0.9 s and 2.6 cm). On the tuning seeds many head-on walkers passed a robot that had stopped to let them by at 4-5 cm. Sum over seeds 1600-1800 (600 worlds per family) with NB / NBE -0.05 / -0.10, -0.08 / -0.10, -0.10 / -0.10, -0.10 / -0.20: moving 560 / 562 / 562 / 562, mixed 534 / 535 / 536 / 537, obstacle contacts (moving + mixed) 15 / 13 / 13 / 13, static and navigation unchanged (the old Table 7's N1 = -0.01 barely slowed the robot)"}
+  NBE: {value: -0.20, unit: m/s^2, note: "E level of NB: twice the braking (the robot's brakes give 2 m/s^2; the output range below allows -0.2, as equipment_protection's). Was -0.10"}
   # --- breached-level breakpoints: identical to static_avoidance.yaml (the paper reuses
   # the static membership functions for the normalised dynamic level) -----------------
   B_E: {value: 0.30, unit: "1", note: "as static_avoidance.yaml"}
@@ -84,7 +84,7 @@ outputs:
     range: {min: -26.57, max: 26.57}
   traction:
     unit: m/s^2
-    range: {min: -0.1, max: 0.1}
+    range: {min: -0.2, max: 0.1}   # NBE .. P6
 
 rules:
   # S level: no steering, traction P5 (paper 4.2.2).
