@@ -30,7 +30,7 @@ description: >-
   (failure 1), and static avoidance, which steers only by the obstacle, drove a robot
   straight at a wall once the obstacle was beside it. Inside the boundary with the
   equipment shallowly ahead it does so in avoidance too, unless the obstacle is within
-  45 deg of ahead (stall cause D, see the steering rules). A stopped robot must always
+  30-60 deg of ahead (stall cause D, see the steering rules). A stopped robot must always
   have a way to move again where moving is safe: no blend of brake and creep may hold it
   where the creep alone is clean (stall cause C, STEEP_DEG).
 type: takagi_sugeno
@@ -64,7 +64,7 @@ constants:
   TB_BACK: {value: 120.0, unit: deg, note: "as navigation.yaml: Back fully true beyond 120 deg"}
   OBS_AHEAD_DEG: {value: 60.0, unit: deg, note: "in avoidance the stage steers only while the obstacle is not ahead: Ahead fully true within 60 deg"}
   OBS_WAY_DEG: {value: 30.0, unit: deg, note: "inside the boundary with the equipment shallowly ahead (issue 10, stall cause D): an obstacle within 30 deg of ahead is in the way of the turn to parallel (the avoiding controller steers), AheadInTheWay fully true"}
-  OBS_CLEAR_DEG: {value: 45.0, unit: deg, note: "from 45 deg off the heading the obstacle is aside: the turn to parallel (at most 25 deg of heading from a Shallow angle) leaves it beside, so this stage turns the robot to parallel and lets it creep"}
+  OBS_CLEAR_DEG: {value: 60.0, unit: deg, note: "from 60 deg off the heading the obstacle is aside (blending in from 30): the turn to parallel (at most 25 deg of heading from a Shallow angle) leaves it beside, so this stage turns the robot to parallel and lets it creep. Tuning seeds 1600-1800, OBS_WAY_DEG / OBS_CLEAR_DEG 15/30, 30/45, 45/60 (before the NB change of dynamic_avoidance.yaml): static 568 / 568 / 567, moving 560 / 560 / 560, mixed 534 / 534 / 533, obstacle contacts 17 / 16 / 16; 30/45 and 30/60 after it: static 568 / 567, moving 562 / 562, mixed 537 / 536, contacts 14 / 14. 60, not 45: with the extra breakpoints at +-45 the rule table no longer fits the engine's sparse path (fuzzyspec/sparse_path.py MAX_TABLE_ENTRIES; tests/test_sparse_path.py); 60 is the Ahead plateau's own end"}
   OBS_BESIDE_DEG: {value: 90.0, unit: deg, note: "Behind fully true from 90 deg: an obstacle abeam or behind cannot be turned into"}
   N_CAP: {value: -0.10, unit: m/s^2, note: "the cap: navigation's hardest brake N4. From 0.05 m/s (the slowest forward level) the robot stops within about 1 cm (v' = a - v / 1 s), from 0.1 m/s within about 3 cm; the footprint is 6.5-8.5 cm from the equipment with its centre on the boundary"}
   P_ESCAPE: {value: 0.05, unit: m/s^2, note: "the most traction allowed while turning away from an oblique wall inside the boundary: P1, the slowest forward level (a creep; the turn's geometry, not its speed, decides the clearance)"}
@@ -148,19 +148,17 @@ rules:
   # equipment). With the obstacle abeam or behind, the stage steers as in navigation
   # (static avoidance steers 0 for an obstacle beside, and drove a robot onto a wall).
   # Issue 10, stall cause D (our design): inside the boundary with the equipment shallowly
-  # ahead (65-90 deg off the heading) and the obstacle aside (45 deg or more off, still
-  # "Ahead" here), the stage steers the robot to parallel and lets it creep (traction rules
+  # ahead (65-90 deg off the heading) and the obstacle aside (60 deg or more off, blending in
+  # from 30; still "Ahead" here), the stage steers the robot to parallel and lets it creep (traction rules
   # below): the robot was caught between a wall on one side and an obstacle on the other,
   # the fault ahead between them; static avoidance steered for the fault (toward the wall),
   # this stage judged the traction by that request and braked, and a stopped robot never
-  # moved again (on the tuning seeds 1600-1800, 11 of 2,400 worlds; all 11 now arrive clean
-  # with no contact added). From a Shallow angle the turn to parallel is at most 25 deg of
-  # heading: it leaves an obstacle 45 deg or more off the heading beside the robot. The same
+  # moved again (on the tuning seeds 1600-1800, 9 of 2,400 worlds; all 9 now arrive clean
+  # with no contact added, nothing lost; at OBS_CLEAR_DEG 45, 11). From a Shallow angle the turn to parallel is at most 25 deg of
+  # heading: it leaves an obstacle 60 deg or more off the heading beside the robot. The same
   # rule at Steep angles (a turn of up to 40 deg) won 4 more worlds but turned 2 robots into
   # the obstacle aside (stalls became collisions), so Steep keeps the old rule.
-  # Sum over the tuning seeds, OBS_WAY_DEG / OBS_CLEAR_DEG 15/30, 30/45, 45/60: static
-  # 568 / 568 / 567, moving 560 / 560 / 560, mixed 534 / 534 / 533, obstacle contacts
-  # 17 / 16 / 16 (16 before).
+  # OBS_WAY_DEG and OBS_CLEAR_DEG give the measurements of the split.
   - if: {theta_obs: Ahead, d_boundary: Outside}
     then: {steering: steering_in}
   - if: {theta_obs: Ahead, d_boundary: Inside, theta_boundary: [HeadOn, SteepLeft, SteepRight, Clear]}
@@ -235,7 +233,7 @@ rules:
     then: {traction: "min(traction_in, N_CAP)"}
   - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: [AheadAsideLeft, AheadAsideRight]}
     then: {traction: "min(traction_in, P_ESCAPE)"}
-    note: "the obstacle aside (45 deg or more off the heading): this stage turns the robot to parallel, creep out (stall cause D)"
+    note: "the obstacle aside (60 deg or more off the heading): this stage turns the robot to parallel, creep out (stall cause D)"
   - if: {d_boundary: Inside, theta_boundary: ShallowLeft, steering_in: NotRight, theta_obs: Behind, delta_theta: NotL}
     then: {traction: "min(traction_in, N_CAP)"}
   - if: {d_boundary: Inside, theta_boundary: SteepRight, steering_in: HardLeft}
@@ -258,7 +256,7 @@ rules:
     then: {traction: "min(traction_in, N_CAP)"}
   - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: [AheadAsideLeft, AheadAsideRight]}
     then: {traction: "min(traction_in, P_ESCAPE)"}
-    note: "the obstacle aside (45 deg or more off the heading): this stage turns the robot to parallel, creep out (stall cause D)"
+    note: "the obstacle aside (60 deg or more off the heading): this stage turns the robot to parallel, creep out (stall cause D)"
   - if: {d_boundary: Inside, theta_boundary: ShallowRight, steering_in: NotLeft, theta_obs: Behind, delta_theta: NotL}
     then: {traction: "min(traction_in, N_CAP)"}
 

@@ -223,10 +223,11 @@ def test_stall_d_between_a_shallow_wall_and_an_obstacle_aside_the_robot_creeps_o
 @pytest.mark.parametrize("wall_side", [1.0, -1.0])
 def test_protection_inside_a_shallow_wall_with_the_obstacle_aside_turns_to_parallel_and_creeps(wall_side):
     """The rule-file property behind stall D: whatever the controller asks (here: toward the
-    wall), with the equipment 75-82 deg off the heading inside the boundary (Shallow alone)
-    and the obstacle 45-60 deg off on either side (aside, and nothing of "Behind"), the stage
-    steers away from the wall and lets the robot creep; with the obstacle within 30 deg of
-    ahead the controller's steering passes and a request toward the wall is braked."""
+    wall), with the equipment 75-82 deg off the heading inside the boundary (Shallow alone),
+    the fault elsewhere, and the obstacle 60-88 deg off on either side (aside; toward 90 deg
+    the rules for an obstacle abeam take over, which turn away too), the stage steers away
+    from the wall and lets the robot creep; with the obstacle within 30 deg of ahead the
+    controller's steering passes and a request toward the wall is braked."""
     fis = fuzzyspec.load(RULEBASES / "equipment_protection.yaml")
     rng = np.random.default_rng(11)
     n = 2_000
@@ -235,13 +236,13 @@ def test_protection_inside_a_shallow_wall_with_the_obstacle_aside_turns_to_paral
         return fis.evaluate({
             "d_boundary": np.zeros(n),
             "theta_boundary": wall_side * rng.uniform(75.0, 82.0, n),
-            "delta_theta": rng.uniform(0.0, 180.0, n),
+            "delta_theta": rng.uniform(65.0, 180.0, n),            # Large: the fault is not on that wall
             "theta_fault": rng.uniform(-30.0, 30.0, n),
             "theta_obs": theta_obs,
             "steering_in": toward_wall,
             "traction_in": np.full(n, 0.08),
         })
-    aside = evaluate(rng.choice([-1.0, 1.0], n) * rng.uniform(45.0, 60.0, n))
+    aside = evaluate(rng.choice([-1.0, 1.0], n) * rng.uniform(60.0, 88.0, n))
     assert np.all(aside["steering"] * wall_side < 0.0)                     # away from the wall
     assert np.all(aside["traction"] > 0.0)                                 # moving: it can turn
     in_the_way = evaluate(rng.uniform(-30.0, 30.0, n))
