@@ -260,6 +260,19 @@ def _dodging(result):
             yield s, next(a for a in d.assessments if a.name == d.priority)
 
 
+def test_wait_a_a_robot_letting_a_walker_pass_stops_short_of_its_path():
+    """A head-on walker: the robot stops to let it by and, braking at NB (-0.10), is still
+    standing 5 cm clear of it when it passes (at the old -0.05: 4.6 cm, not clean)."""
+    name = "wait_a_stops_short_of_a_head_on_path"
+    before = _run_with(name, ["rules.dynamic_avoidance.constants.NB=-0.05", "rules.dynamic_avoidance.constants.NBE=-0.10"])
+    assert before.metrics["outcome"] == "arrived" and not before.metrics["clean_success"]
+    assert before.metrics["min_obstacle_clearance_m"]["overall"] < CLEAN
+    result = run_world(name)
+    assert_clean(result)
+    closest = min(result.samples, key=lambda s: min(a.distance for a in s.decision.assessments))
+    assert closest.decision.mode == AVOID_DYNAMIC and closest.speed < 0.005   # standing, letting it pass
+
+
 def test_8_a_way_out_ahead_is_taken_at_full_speed():
     result = run_world("8_caught_while_carrying_on")
     assert result.metrics["outcome"] == "arrived" and not result.metrics["obstacle_contact"]
