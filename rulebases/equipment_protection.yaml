@@ -148,14 +148,15 @@ rules:
   # equipment). With the obstacle abeam or behind, the stage steers as in navigation
   # (static avoidance steers 0 for an obstacle beside, and drove a robot onto a wall).
   # Issue 10, stall cause D (our design): inside the boundary with the equipment shallowly
-  # ahead (65-90 deg off the heading) and the obstacle aside (60 deg or more off, blending in
-  # from 30; still "Ahead" here), the stage steers the robot to parallel and lets it creep (traction rules
-  # below): the robot was caught between a wall on one side and an obstacle on the other,
-  # the fault ahead between them; static avoidance steered for the fault (toward the wall),
-  # this stage judged the traction by that request and braked, and a stopped robot never
-  # moved again (on the tuning seeds 1600-1800, 9 of 2,400 worlds; all 9 now arrive clean
-  # with no contact added, nothing lost; at OBS_CLEAR_DEG 45, 11). From a Shallow angle the turn to parallel is at most 25 deg of
-  # heading: it leaves an obstacle 60 deg or more off the heading beside the robot. The same
+  # ahead (65-90 deg off the heading) and the obstacle aside (60 deg or more off, blending
+  # in from 30; still "Ahead" here), the stage steers the robot to parallel and lets it
+  # creep (traction rules below): the robot was caught between a wall on one side and an
+  # obstacle on the other, the fault ahead between them; static avoidance steered for the
+  # fault (toward the wall), this stage judged the traction by that request and braked, and
+  # a stopped robot never moved again (on the tuning seeds 1600-1800, 9 of 2,400 worlds;
+  # all 9 now arrive clean, no contact added, nothing lost; at OBS_CLEAR_DEG 45, 11). From
+  # a Shallow angle the turn to parallel is at most 25 deg of heading: it leaves an
+  # obstacle 60 deg or more off the heading beside the robot. The same
   # rule at Steep angles (a turn of up to 40 deg) won 4 more worlds but turned 2 robots into
   # the obstacle aside (stalls became collisions), so Steep keeps the old rule.
   # OBS_WAY_DEG and OBS_CLEAR_DEG give the measurements of the split.
