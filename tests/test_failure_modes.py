@@ -181,14 +181,13 @@ def test_stall_c_a_robot_at_the_boundary_is_not_braked_for_good_between_brake_an
     """The wall 48 deg ahead at the boundary, turning away at full lock: with the old
     HeadOn-Steep blend (STEEP_DEG 55) the mean of brake and creep stopped the robot there for
     good; now it creeps out, turning, and reaches the fault clean."""
-    world = WORLDS / "stall_c_stopped_in_the_brake_creep_blend.yaml"
-    old = prepare(world, ["rules.equipment_protection.constants.STEEP_DEG=55"])
-    before = run(old.world, hierarchy=old.hierarchy)
+    before = _run_with("stall_c_stopped_in_the_brake_creep_blend", ["rules.equipment_protection.constants.STEEP_DEG=55"])
     assert before.metrics["outcome"] == "stalled"
     last = before.samples[-1].decision
     assert last.d_boundary < 0.02 and 45.0 < abs(last.theta_boundary) < 55.0    # Inside, in the blend
     assert last.steering_deg * math.copysign(1.0, last.theta_boundary) <= -26.0   # turning away, at the lock
     assert_clean(run_world("stall_c_stopped_in_the_brake_creep_blend"))
+
 
 def _protection_before_stall_d() -> list[str]:
     """--set items that give equipment_protection.yaml its rules from before stall cause D:
@@ -209,9 +208,7 @@ def test_stall_d_between_a_shallow_wall_and_an_obstacle_aside_the_robot_creeps_o
     """Inside the boundary, the wall nearly parallel on one side, the pillar aside on the
     other and the fault ahead between them: the robot is turned to parallel and creeps on to
     the fault (before: braked because static avoidance steered toward the wall; stopped for good)."""
-    world = WORLDS / "stall_d_between_a_shallow_wall_and_an_obstacle.yaml"
-    old = prepare(world, _protection_before_stall_d())
-    before = run(old.world, hierarchy=old.hierarchy)
+    before = _run_with("stall_d_between_a_shallow_wall_and_an_obstacle", _protection_before_stall_d())
     assert before.metrics["outcome"] == "stalled"
     last = before.samples[-1].decision
     assert last.d_boundary < 0.02 and 65.0 < abs(last.theta_boundary) < 90.0
