@@ -109,6 +109,19 @@ equipment:
   # nearest weighs 5 %. 0 gives the paper's definition.
   bearing_blend_m: 0.15
 
+turn_check:
+  # Issue 10, our design: a full-lock turn toward the side the avoided still obstacle is on,
+  # looked at before static avoidance may take it (static_avoidance.yaml, input
+  # turn_clearance; preprocessing.py swept_turn_clearance_m). The paper's rules judge an
+  # obstacle by bearing and distance, as if the robot drove straight; a car-like robot sweeps
+  # an arc, and whether a turn toward an obstacle beside it clears it depends on where the
+  # obstacle lies relative to the turning centre. The robot's own kinematics (robocar-1-10,
+  # scenarios/robot.py): a controller for another robot sets its own.
+  turning_radius_m: 0.5            # rear-axle radius at full lock (robocar-1-10 min_turning_radius_m)
+  rear_axle_behind_centre_m: 0.125 # half the 0.25 m wheelbase: the footprint centre is at mid-wheelbase
+  max_turn_deg: 60                 # how far to look ahead: see static_avoidance.yaml (turn_clearance)
+  step_deg: 2                      # every 2 deg of heading (the front corner moves about 2.5 cm between looks)
+
 notes: >-
   Why R_safe_sta = 0.40 m: turning at the avoidance level L3 = 20 deg (R = 0.69 m at the
   rear axle) the robot's outer front corner sweeps a circle of about 0.86 m, so a

@@ -40,8 +40,9 @@ description: >-
   the Z cell is the paper's sgn(theta_fault) * L3 whenever the fault lies on the natural
   side. MP/MN/HP/HN (the obstacle beside the robot) depart from the paper's cells too
   (issue 10, second round; reasons and measurements above the tables): they steer toward
-  the fault, never toward the obstacle, so theta_fault is read again, as a signal;
-  theta_boundary is not (it enters pass_side).
+  the fault, never toward the obstacle (HP/HN: unless a full-lock turn that way clears it,
+  the input turn_clearance, issue 10, fifth round), so theta_fault is read again, as a
+  signal; theta_boundary is not (it enters pass_side).
 type: takagi_sugeno
 
 operators: {and: product, or: max}
@@ -67,6 +68,8 @@ constants:
   P2: {value: 0.060, unit: m/s^2, note: "cruise 0.06 m/s (issue 5 tuning: was 0.040)"}
   P1: {value: 0.050, unit: m/s^2, note: "cruise 0.05 m/s: the slowest forward level. Raised with P2-P5 so that avoidance (Tables 4, 7 use P1-P3) keeps enough speed to turn: with tau = 1 s a level is a cruising speed and yaw rate = v tan(delta)/l, so at 0.025 m/s the robot could not get out of a head-on obstacle's way (moving-1 collided); creeping along the protection boundary at P1 is faster too, hence the weaker N levels below (issue 5 tuning: was 0.025)"}
   K_SEEK: {value: 1.0, unit: deg/deg, note: "the beside-obstacle columns MP, MN, HP, HN (issue 10, stall fix; see the tables' comment): steering toward the fault, one degree of wheel angle per degree of fault angle, bounded away from the obstacle. 0.5 and 1.0 gave the same counts on the tuning worlds (seed 1600, 800 worlds): the bounds, not the gain, decide"}
+  TC_BLOCKED: {value: 0.08, unit: m, note: "turn_clearance: Blocked up to 8 cm"}
+  TC_CLEAR: {value: 0.12, unit: m, note: "turn_clearance: Clear from 12 cm (the 5 cm goal, the servo's 0.3 s to reach the lock and the 2-deg sampling)"}
   N1: {value: -0.010, unit: m/s^2, note: "as navigation.yaml N1 (the same level in every controller) (issue 5 tuning: was -0.050)"}
   P5E: {value: 0.045, unit: m/s^2, note: "E level of P5: half (issue 5 tuning: was 0.0425)"}
   P4E: {value: 0.040, unit: m/s^2, note: "E level of P4: half (issue 5 tuning: was 0.035)"}
@@ -128,6 +131,13 @@ inputs:
       M: {shape: triangle, a: DT_S, b: DT_M, c: DT_L}
       L: {shape: right_shoulder, a: DT_M, b: DT_L}
 
+  turn_clearance:
+    unit: m
+    range: {min: -0.5, max: 2}
+    terms:
+      Blocked: {shape: left_shoulder, a: TC_BLOCKED, b: TC_CLEAR}
+      Clear: {shape: right_shoulder, a: TC_BLOCKED, b: TC_CLEAR}
+
 signals:
   theta_fault: {unit: deg, description: "fault azimuth, robot frame: the beside-obstacle columns steer toward it (issue 10)"}
   pass_side: {unit: "1"}        # +1 / -1: pass the obstacle on its left / right (see description; issue 10)
@@ -171,25 +181,47 @@ tables:
   # Measured on tuning worlds (seed 1600, 200 per family; clean success, with navigation's
   # L6 at the lock in both): static 182 -> 185, moving 164 -> 167, mixed 145 -> 151,
   # navigation unchanged, no contact added.
+  # Rows "turn_clearance: Clear" (issue 10, fifth round): HP and HN steer toward the fault
+  # on either side when a full-lock turn toward the obstacle's side keeps 12 cm off it over
+  # the next 60 deg of heading (diagnostic_robot.yaml turn_check; preprocessing.py
+  # swept_turn_clearance_m). "Never toward the obstacle" held the robot straight beside an
+  # obstacle abeam with the fault beyond it, into the wall ahead on its other side, where
+  # equipment protection stopped it for good ("boxed": the largest class of stalls left on
+  # the tuning worlds). An obstacle abeam and close lies inside the circle the robot's inner
+  # side sweeps, and the turn clears it; one farther out meets the robot's side; only the
+  # swept footprint tells them apart. Tuning seeds 1600, 1700, 1800 (600 worlds per family),
+  # clean success static / moving / mixed: before 567 / 562 / 536; HP/HN toward the fault
+  # ungated 557 / 561 / 531 (stalls freed, but many passes at 2-4 cm); gated, looking 180 /
+  # 90 / 60 / 45 / 30 deg ahead: mixed 537 / 543 / 545 / 547 / 545, static 570 (569 at 30);
+  # Blocked/Clear at 5/8 cm or 10/16 cm: within 2 of 8/12. MP and MN gated the same way:
+  # within 2 (not kept: the F/M rows' turn away by L1 stays). No contact added.
   - name: Table 3 (PC level)
     output: steering
     given: {breached: PC}
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:   # the paper's two rows now have the same cells (one pass_side for both; see description)
-      - when: {d_boundary: [F, M]}
+      - when: {d_boundary: [F, M], turn_clearance: Blocked}
         cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "min(-L1, max(-L3, K_SEEK * theta_fault))", MN: "max(L1, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(0, K_SEEK * theta_fault))", HN: "max(0, min(L3, K_SEEK * theta_fault))"}
-      - when: {d_boundary: [N, VN]}
+      - when: {d_boundary: [F, M], turn_clearance: Clear}
+        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "min(-L1, max(-L3, K_SEEK * theta_fault))", MN: "max(L1, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(L3, K_SEEK * theta_fault))", HN: "max(-L3, min(L3, K_SEEK * theta_fault))"}
+      - when: {d_boundary: [N, VN], turn_clearance: Blocked}
         cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "max(-L3, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(0, K_SEEK * theta_fault))", HN: "max(0, min(L3, K_SEEK * theta_fault))"}
+      - when: {d_boundary: [N, VN], turn_clearance: Clear}
+        cells: {Z: "pass_side * L3", SP: "(L3 - L2) / 2 + pass_side * (L3 + L2) / 2", SN: "(L2 - L3) / 2 + pass_side * (L2 + L3) / 2", MP: "max(-L3, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3, K_SEEK * theta_fault))", HP: "max(-L3, min(L3, K_SEEK * theta_fault))", HN: "max(-L3, min(L3, K_SEEK * theta_fault))"}
 
   - name: Table 3 (E level, enhanced)
     output: steering
     given: {breached: E}
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
-      - when: {d_boundary: [F, M]}
+      - when: {d_boundary: [F, M], turn_clearance: Blocked}
         cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "min(-L1E, max(-L3E, K_SEEK * theta_fault))", MN: "max(L1E, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(0, K_SEEK * theta_fault))", HN: "max(0, min(L3E, K_SEEK * theta_fault))"}
-      - when: {d_boundary: [N, VN]}
+      - when: {d_boundary: [F, M], turn_clearance: Clear}
+        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "min(-L1E, max(-L3E, K_SEEK * theta_fault))", MN: "max(L1E, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(L3E, K_SEEK * theta_fault))", HN: "max(-L3E, min(L3E, K_SEEK * theta_fault))"}
+      - when: {d_boundary: [N, VN], turn_clearance: Blocked}
         cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "max(-L3E, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(0, K_SEEK * theta_fault))", HN: "max(0, min(L3E, K_SEEK * theta_fault))"}
+      - when: {d_boundary: [N, VN], turn_clearance: Clear}
+        cells: {Z: "pass_side * L3E", SP: "(L3E - L2E) / 2 + pass_side * (L3E + L2E) / 2", SN: "(L2E - L3E) / 2 + pass_side * (L2E + L3E) / 2", MP: "max(-L3E, min(0, K_SEEK * theta_fault))", MN: "max(0, min(L3E, K_SEEK * theta_fault))", HP: "max(-L3E, min(L3E, K_SEEK * theta_fault))", HN: "max(-L3E, min(L3E, K_SEEK * theta_fault))"}
 
   # ---- traction ---------------------------------------------------------------------
   # The paper's row "VN, S/M" is written as two rows (one per label, same cells) so that
@@ -234,14 +266,14 @@ surfaces:
     output: steering
     x: theta_obs
     y: breached
-    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0}
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0, turn_clearance: 0.0}
   - name: Table 3 steering over obstacle bearing and boundary distance (passing on the left)
     output: steering
     x: theta_obs
     y: d_boundary
-    fixed: {breached: 0.6, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0}
+    fixed: {breached: 0.6, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0, turn_clearance: 0.0}
   - name: Tables 4 and E-level traction over obstacle bearing and breached level
     output: traction
     x: theta_obs
     y: breached
-    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0}
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0, turn_clearance: 0.0}

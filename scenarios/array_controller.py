@@ -113,6 +113,9 @@ class ArrayController:
         self.since = np.full(n_robots, np.nan)
         self.sides = np.zeros((n_robots, n_obstacles), dtype=np.int8)
         self.pass_sides = np.zeros((n_robots, n_obstacles), dtype=np.int8)  # still obstacles' (0: none)
+        tc = hierarchy.spec.turn_check
+        self.turn_samples = pre.turn_samples(tc.max_turn_deg, tc.step_deg)
+        self.turn_cos, self.turn_sin = np.array(self.turn_samples).T
 
     def decide(self, p: Sensed) -> tuple[np.ndarray, np.ndarray, Decisions]:
         """Commanded acceleration and wheel angle (rad), and the decisions behind them."""
@@ -130,6 +133,7 @@ class ArrayController:
         chosen = {k: o[k][rows, slot] for k in ("breached", "theta_obs", "theta_obs_v")}
         chosen["theta_dodge"] = o["dodge"][rows, slot]
         chosen["pass_side"] = self._pass_side(p, nav, o, slot, mode == STATIC)
+        chosen["turn_clearance"] = self._turn_clearance(p, o, slot, mode == STATIC)
         steering, traction = np.zeros(n), np.zeros(n)
         for code, role in ((NAV, "navigation"), (STATIC, "static_avoidance"), (DYNAMIC, "dynamic_avoidance")):
             mine = np.flatnonzero(mode == code)
@@ -248,10 +252,42 @@ class ArrayController:
                                           float(p.centre_distance[k, m]), float(p.obstacle_radius[k, m]), walls,
                                           half_width_m=float(p.footprint_width[k]) / 2.0,
                                           half_length_m=float(p.footprint_length[k]) / 2.0,
-                                          protection_margin_m=self.h.spec.equipment.protection_margin_m)
+                                          protection_margin_m=self.h.spec.equipment.protection_margin_m,
+                                          turn_clearance_m=(self._swept(p, k, m, 1), self._swept(p, k, m, -1)))
             self.pass_sides[p.rows[k], m] = chosen
             side[k] = chosen
         return np.where(avoiding, side, 0.0)
+
+    def _swept(self, p: Sensed, k: int, m: int, side: int) -> float:
+        """Robot k's full-lock turn toward ``side`` past obstacle m, by the one-robot function."""
+        tc = self.h.spec.turn_check
+        apart = (float(p.centre_x[k] - p.obstacle_x[k, m]), float(p.centre_y[k] - p.obstacle_y[k, m]))
+        return pre.swept_turn_clearance_m(apart, float(p.heading[k]), float(p.obstacle_radius[k, m]),
+                                          (float(p.footprint_length[k]), float(p.footprint_width[k])), side,
+                                          tc.turning_radius_m, tc.rear_axle_behind_centre_m, self.turn_samples)
+
+    def _turn_clearance(self, p: Sensed, o: dict[str, np.ndarray], slot: np.ndarray, avoiding: np.ndarray) -> np.ndarray:
+        """:meth:`HierarchicalController._turn_clearance` (preprocessing.swept_turn_clearance_m)
+        for the robots avoiding a still obstacle, 0 for the rest; the same operations in the same order."""
+        out = np.zeros(len(p.heading))
+        k = np.flatnonzero(avoiding)
+        if k.size == 0:
+            return out
+        m, tc = slot[k], self.h.spec.turn_check
+        c, s_ = np.cos(p.heading[k]), np.sin(p.heading[k])
+        qx, qy = -(p.centre_x[k] - p.obstacle_x[k, m]), -(p.centre_y[k] - p.obstacle_y[k, m])
+        x0, y0 = qx * c + qy * s_, -qx * s_ + qy * c
+        side = np.where(o["theta_obs"][k, m] >= 0.0, 1.0, -1.0)
+        cx, cy = -tc.rear_axle_behind_centre_m, side * tc.turning_radius_m
+        ux, uy = (x0 - cx)[:, None], (y0 - cy)[:, None]
+        sk = side[:, None] * self.turn_sin
+        x, y = cx + ux * self.turn_cos + uy * sk, cy[:, None] - ux * sk + uy * self.turn_cos
+        dx = np.abs(x) - (p.footprint_length[k] / 2.0)[:, None]
+        dy = np.abs(y) - (p.footprint_width[k] / 2.0)[:, None]
+        ex, ey = np.maximum(dx, 0.0), np.maximum(dy, 0.0)
+        gap = np.sqrt(ex * ex + ey * ey) + np.minimum(np.maximum(dx, dy), 0.0) - p.obstacle_radius[k, m][:, None]
+        out[k] = gap.min(axis=1)
+        return out
 
     def _choose(self, o: dict[str, np.ndarray], p: Sensed) -> tuple[np.ndarray, np.ndarray]:
         """The priority obstacle (most urgent; ties: smaller breached level, then name) and

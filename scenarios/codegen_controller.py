@@ -40,7 +40,7 @@ MODES = ("NAVIGATION", "AVOID_STATIC", "AVOID_DYNAMIC")  # controller.py NAVIGAT
 # Every value the controller computes for a rule file (controller.py builds them as dicts).
 VALUES = tuple(f"I_{m}" for m in MICROPHONES) + (
     "theta_fault", "theta_boundary", "delta_theta", "d_boundary", "breached", "theta_obs", "theta_obs_v", "theta_dodge",
-    "pass_side", "trend", "block", "steering_in", "traction_in")
+    "pass_side", "turn_clearance", "trend", "block", "steering_in", "traction_in")
 
 
 class ControllerCodegenError(RuntimeError):
@@ -127,7 +127,9 @@ class _Writer:
         code(f"typedef {self.n.real} {R};", "")
         code(f"#ifndef {P}_MAX_OBSTACLES", f"#define {P}_MAX_OBSTACLES {self.max}", "#endif",
              f"#define {P}_MAX_WALLS {MAX_WALLS}  /* equipment walls: a cell has four */",
-             f"#define {P}_MICROPHONES {len(MICROPHONES)}")
+             f"#define {P}_MICROPHONES {len(MICROPHONES)}",
+             f"#define {P}_TURN_SAMPLES {len(preprocessing.turn_samples(h.spec.turn_check.max_turn_deg, h.spec.turn_check.step_deg))}"
+             "  /* turn_check's heading changes (preprocessing.turn_samples) */")
         code(*[f"#define {P}_{mode} {k}" for k, mode in enumerate(MODES)], "")
         code("/* One obstacle as sensed (scenarios/sensing.py ObstacleView). */").open("typedef struct")
         code(f"{R} velocity_x, velocity_y;  /* world, m/s */",
@@ -179,7 +181,9 @@ class _Writer:
         code.open("typedef struct")
         code(f"{R} r_safe_static;", f"int mode;", f"int has_since;", f"{R} since;",
              f"signed char dodge_side[{P}_MAX_OBSTACLES];",
-             f"signed char pass_side[{P}_MAX_OBSTACLES];  /* still obstacles' side to pass on (by id; 0: none) */", *[f"{p}_{role}_outputs {role};" for role in ROLES])
+             f"signed char pass_side[{P}_MAX_OBSTACLES];  /* still obstacles' side to pass on (by id; 0: none) */",
+             f"{R} turn_cos[{P}_TURN_SAMPLES], turn_sin[{P}_TURN_SAMPLES];  /* turn_samples, for turn_check */",
+             "int turn_count;", *[f"{p}_{role}_outputs {role};" for role in ROLES])
         code.close(f" {p}_state;")("")
         code(f"/* Return codes: 0, {P}_ERR_TOO_MANY_OBSTACLES, {P}_ERR_OBSTACLE_ID (an id out of range or twice),",
              f" * {P}_ERR_TOO_MANY_WALLS, or a rule file's code with its role number",
@@ -198,7 +202,7 @@ class _Writer:
         p, R = self.p, self.R
         code = Code()
         code.extend(block_comment([f"{self.h.spec.name}: the hierarchical controller (see {p}.h)."]))
-        used = ("atan2", "fmod", "sqrt", "exp", "cos", "sin", "asin", "fabs", "rint", "copysign") + (
+        used = ("atan2", "fmod", "sqrt", "exp", "cos", "sin", "asin", "fabs", "rint", "copysign", "floor") + (
             ("hypot",) if self.n.precision == "float" else ("frexp", "ldexp"))
         code(f'#include "{p}.h"', f"#include <math.h>  /* {', '.join(self.n.math(f) for f in used)} */", "")
         code.extend(self._constants())
@@ -220,6 +224,7 @@ class _Writer:
 
     def _constants(self) -> list[str]:
         s, sw, mo, eq = self.h.safety, self.h.switching, self.h.spec.moving_obstacles, self.h.spec.equipment
+        tc = self.h.spec.turn_check
         lit, P = self.n.literal, self.P
         # controller._switch's 1e-9 s absorbs the rounding of t = k * step; a float t has steps of
         # up to 3e-5 s in a 256 s run, so the float build allows a millisecond.
@@ -244,7 +249,12 @@ class _Writer:
                 ("PASS_CLEARANCE_M", preprocessing.PASS_CLEARANCE_M, "preprocessing.PASS_CLEARANCE_M"),
                 ("PASS_FAULT_CLEAR_DEG", preprocessing.PASS_FAULT_CLEAR_DEG, "preprocessing.PASS_FAULT_CLEAR_DEG"),
                 ("PASS_TIE_DEG", preprocessing.PASS_TIE_DEG, "preprocessing.PASS_TIE_DEG"),
-                ("PASS_TURN_RADIUS_M", preprocessing.PASS_TURN_RADIUS_M, "preprocessing.PASS_TURN_RADIUS_M")]
+                ("PASS_TURN_RADIUS_M", preprocessing.PASS_TURN_RADIUS_M, "preprocessing.PASS_TURN_RADIUS_M"),
+                ("PASS_TURN_PREFER_M", preprocessing.PASS_TURN_PREFER_M, "preprocessing.PASS_TURN_PREFER_M"),
+                ("TURNING_RADIUS_M", tc.turning_radius_m, "turn_check.turning_radius_m"),
+                ("REAR_AXLE_BEHIND_CENTRE_M", tc.rear_axle_behind_centre_m, "turn_check.rear_axle_behind_centre_m"),
+                ("TURN_MAX_DEG", tc.max_turn_deg, "turn_check.max_turn_deg"),
+                ("TURN_STEP_DEG", tc.step_deg, "turn_check.step_deg")]
         lines = [f"/* From {ascii_text(self.h.source.name)}. */"]
         lines += [f"#define {P}_{name} {lit(value)}  /* {note} */" for name, value, note in rows]
         flags = [("D_OBS_IS_CLEARANCE", s.distance == "clearance", f"safety_boundary.distance: {s.distance}"),
@@ -352,6 +362,21 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
     return code;
 }
 
+/* _swept: swept_turn_clearance_m for obstacle o, a full-lock turn toward side */
+static {R} {p}ctl_swept(const {p}state *s, const {p}perception *p, const {p}obstacle *o, int side)
+{
+    return {p}swept_turn_clearance_m(p->centre_x - o->position_x, p->centre_y - o->position_y, p->heading, o->radius,
+                                     p->length, p->width, side, {P}_TURNING_RADIUS_M, {P}_REAR_AXLE_BEHIND_CENTRE_M,
+                                     s->turn_cos, s->turn_sin, s->turn_count);
+}
+
+/* _turn_clearance: what a full-lock turn toward the avoided obstacle's side leaves */
+static {R} {p}ctl_turn_clearance(const {p}state *s, const {p}perception *p, const {p}obstacle *o,
+                                const {p}assessment *a)
+{
+    return {p}ctl_swept(s, p, o, a->theta_obs >= {L:0} ? 1 : -1);
+}
+
 /* _pass_side: the side to pass the avoided still obstacle on, chosen once (by id) and kept */
 static {R} {p}ctl_pass_side({p}state *s, const {p}perception *p, const {p}obstacle *o, const {p}assessment *a,
                            const {p}values *nav)
@@ -359,7 +384,8 @@ static {R} {p}ctl_pass_side({p}state *s, const {p}perception *p, const {p}obstac
     if (!s->pass_side[o->id]) {
         s->pass_side[o->id] = (signed char){p}static_pass_side(a->theta_obs, nav->theta_fault, o->centre_distance,
                                                               o->radius, p->wall, p->n_walls, p->width / {L:2},
-                                                              p->length / {L:2}, {P}_PROTECTION_MARGIN_M);
+                                                              p->length / {L:2}, {P}_PROTECTION_MARGIN_M,
+                                                              {p}ctl_swept(s, p, o, 1), {p}ctl_swept(s, p, o, -1));
     }
     return ({R})s->pass_side[o->id];
 }
@@ -422,6 +448,7 @@ void {p}init({p}state *s)
     s->has_since = 0;
     s->since = {L:0};
     for (k = 0; k < {P}_MAX_OBSTACLES; k++) s->dodge_side[k] = s->pass_side[k] = 0;
+    s->turn_count = {p}turn_samples({P}_TURN_MAX_DEG, {P}_TURN_STEP_DEG, s->turn_cos, s->turn_sin, {P}_TURN_SAMPLES);
 """ + "".join(f"    {{p}}{role}_reset(&s->{role});\n" for role in ROLES) + """}
 
 unsigned {p}state_size(void) { return (unsigned)sizeof({p}state); }
@@ -466,12 +493,14 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
         values.theta_obs_v = priority->theta_obs_v;
         values.theta_dodge = priority->dodge;
         values.pass_side = {L:0};
+        values.turn_clearance = {L:0};
         if (mode == {P}_AVOID_DYNAMIC) {
             code = {p}run_dynamic_avoidance(s, &values);
             steering = s->dynamic_avoidance.steering;
             traction = s->dynamic_avoidance.traction;
         } else {
             values.pass_side = {p}ctl_pass_side(s, p, &p->obstacle[d->priority], priority, &nav);
+            values.turn_clearance = {p}ctl_turn_clearance(s, p, &p->obstacle[d->priority], priority);
             code = {p}run_static_avoidance(s, &values);
             steering = s->static_avoidance.steering;
             traction = s->static_avoidance.traction;

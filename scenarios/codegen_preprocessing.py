@@ -206,10 +206,12 @@ static int {p}can_cross({R} theta_obs_deg, {R} centre_distance_m, {R} radius_m, 
  * obstacle's front only if can_cross); the only open side when an equipment wall closes the other (the gap between obstacle
  * and wall narrower than margin + w/2 + clearance) and, across the obstacle's front, a turn that
  * way clears it (can_cross); the natural side when the obstacle is
- * PASS_TIE_DEG or more off the heading; else the fault's side of the obstacle (0: left). */
+ * PASS_TIE_DEG or more off the heading; else the side whose full-lock turn leaves the more room
+ * (turn_left_m, turn_right_m: swept_turn_clearance_m) when they differ by PASS_TURN_PREFER_M; else
+ * the fault's side of the obstacle (0: left). */
 static int {p}static_pass_side({R} theta_obs_deg, {R} theta_fault_deg, {R} centre_distance_m, {R} radius_m,
                                const {p}wall *walls, int n_walls, {R} half_width_m, {R} half_length_m,
-                               {R} protection_margin_m)
+                               {R} protection_margin_m, {R} turn_left_m, {R} turn_right_m)
 {
     int natural = theta_obs_deg >= {L:0} ? -1 : 1, fault = theta_fault_deg - theta_obs_deg >= {L:0} ? 1 : -1;
     int closed_left = 0, closed_right = 0, open_side, k;
@@ -238,7 +240,49 @@ static int {p}static_pass_side({R} theta_obs_deg, {R} theta_fault_deg, {R} centr
         }
     }
     if ({m:fabs}(theta_obs_deg) >= {P}_PASS_TIE_DEG) return natural;
+    if ({m:fabs}(turn_left_m - turn_right_m) >= {P}_PASS_TURN_PREFER_M) return turn_left_m > turn_right_m ? 1 : -1;
     return fault;
+}""",
+    "turn_samples": """\
+/* The heading changes swept_turn_clearance_m looks at: cos and sin of phi = 0, step_deg, ... up
+ * to max_turn_deg, at most `capacity` of them (the generator sizes it from the hierarchy); their
+ * number. */
+static int {p}turn_samples({R} max_turn_deg, {R} step_deg, {R} *cos_k, {R} *sin_k, int capacity)
+{
+    int count = (int){m:floor}(max_turn_deg / step_deg + {L:1e-09}) + 1, k;
+    if (count > capacity) count = capacity;
+    for (k = 0; k < count; k++) {
+        cos_k[k] = {m:cos}({p}radians(({R})k * step_deg));
+        sin_k[k] = {m:sin}({p}radians(({R})k * step_deg));
+    }
+    return count;
+}""",
+    "swept_turn_clearance_m": """\
+/* Least gap between a still obstacle and the footprint (length x width, centred on the robot's
+ * centre) as the robot turns at full lock toward side (+1 left, -1 right) about the turning
+ * centre at turning_radius_m beside the rear axle, looked at after each of the `count` heading
+ * changes (turn_samples). (rx, ry) = robot centre minus obstacle centre, world. */
+static {R} {p}swept_turn_clearance_m({R} rx, {R} ry, {R} heading_rad, {R} radius_m, {R} length, {R} width,
+                                    int side, {R} turning_radius_m, {R} rear_axle_behind_centre_m,
+                                    const {R} *cos_k, const {R} *sin_k, int count)
+{
+    {R} c = {m:cos}(heading_rad), s_ = {m:sin}(heading_rad), qx = -rx, qy = -ry;
+    {R} x0 = qx * c + qy * s_, y0 = -qx * s_ + qy * c;  /* obstacle in the robot frame */
+    {R} cx = -rear_axle_behind_centre_m, cy = ({R})side * turning_radius_m;  /* turning centre */
+    {R} ux = x0 - cx, uy = y0 - cy, hl = length / {L:2}, hw = width / {L:2}, best = {INF};
+    {R} sk, x, y, dx, dy, ex, ey;
+    int k;
+    for (k = 0; k < count; k++) {
+        sk = ({R})side * sin_k[k];
+        x = cx + ux * cos_k[k] + uy * sk;
+        y = cy - ux * sk + uy * cos_k[k];
+        dx = {m:fabs}(x) - hl;
+        dy = {m:fabs}(y) - hw;
+        ex = {p}pymax(dx, {L:0});
+        ey = {p}pymax(dy, {L:0});
+        best = {p}pymin(best, {m:sqrt}(ex * ex + ey * ey) + {p}pymin({p}pymax(dx, dy), {L:0}) - radius_m);
+    }
+    return best;
 }""",
     "dodge_clear_of_equipment_deg": """\
 /* theta_dodge kept out of near equipment: a way out that moves the robot (|dodge| < 112.5) within

@@ -92,6 +92,8 @@ class HierarchicalController:
         # The side of each still obstacle the robot has chosen to pass it on (+1: its left),
         # kept while avoiding for the same reason (preprocessing.static_pass_side).
         self._pass_sides: dict[str, int] = {}
+        tc = hierarchy.spec.turn_check
+        self._turn_samples = pre.turn_samples(tc.max_turn_deg, tc.step_deg)
 
     # -- the pieces ----------------------------------------------------------------
     def fault_azimuth_deg(self, p: Perception) -> float:
@@ -171,7 +173,8 @@ class HierarchicalController:
         else:
             values = dict(nav, breached=priority.breached, theta_obs=priority.theta_obs,
                           theta_obs_v=priority.theta_obs_v, theta_dodge=priority.dodge,
-                          pass_side=self._pass_side(p, priority, nav) if mode == AVOID_STATIC else 0.0)
+                          pass_side=self._pass_side(p, priority, nav) if mode == AVOID_STATIC else 0.0,
+                          turn_clearance=self._turn_clearance(p, priority) if mode == AVOID_STATIC else 0.0)
             out = self._run("dynamic_avoidance" if mode == AVOID_DYNAMIC else "static_avoidance", values)
         guarded = self._run("equipment_protection", dict(nav, steering_in=out["steering"], traction_in=out["traction"],
                                                          theta_obs=180.0 if mode == NAVIGATION else priority.theta_obs))
@@ -191,6 +194,18 @@ class HierarchicalController:
         )
         return Command(acceleration=traction, steering=math.radians(steering)), decision
 
+    def _turn_clearance(self, p: Perception, priority: ObstacleAssessment) -> float:
+        """static_avoidance's turn_clearance: what a full-lock turn toward the avoided obstacle's side leaves."""
+        o = next(o for o in p.obstacles if o.name == priority.name)
+        return self._swept(p, o, 1 if priority.theta_obs >= 0.0 else -1)
+
+    def _swept(self, p: Perception, o: ObstacleView, side: int) -> float:
+        """preprocessing.swept_turn_clearance_m for obstacle ``o``, a full-lock turn toward ``side``."""
+        tc = self.h.spec.turn_check
+        apart = (p.centre[0] - o.position[0], p.centre[1] - o.position[1])
+        return pre.swept_turn_clearance_m(apart, p.heading, o.radius, p.footprint, side,
+                                          tc.turning_radius_m, tc.rear_axle_behind_centre_m, self._turn_samples)
+
     def _pass_side(self, p: Perception, priority: ObstacleAssessment, nav: dict[str, float]) -> float:
         """static_avoidance's pass_side for the avoided still obstacle: chosen once, then kept."""
         side = self._pass_sides.get(priority.name)
@@ -199,7 +214,8 @@ class HierarchicalController:
             walls = [(w.distance, math.degrees(w.bearing)) for w in p.equipment.walls]
             side = pre.static_pass_side(priority.theta_obs, nav["theta_fault"], o.centre_distance, o.radius, walls,
                                         half_width_m=p.footprint[1] / 2.0, half_length_m=p.footprint[0] / 2.0,
-                                        protection_margin_m=self.h.spec.equipment.protection_margin_m)
+                                        protection_margin_m=self.h.spec.equipment.protection_margin_m,
+                                        turn_clearance_m=(self._swept(p, o, 1), self._swept(p, o, -1)))
             self._pass_sides[priority.name] = side
         return float(side)
 

@@ -39,7 +39,7 @@ SUPPLIED: dict[str, set[str]] = {
                       ("F SL ML BL L BBL BML BSL B BSR BMR BBR R BR MR SR".split())},
     "navigation": {"theta_fault", "delta_theta", "d_boundary", "theta_boundary"},
     "static_avoidance": {"breached", "theta_obs", "d_boundary", "delta_theta", "theta_fault", "theta_boundary",
-                         "pass_side"},  # issue 10: +1/-1, the side to pass the obstacle on (preprocessing.static_pass_side)
+                         "pass_side", "turn_clearance"},  # issue 10: +1/-1, the side to pass the obstacle on (preprocessing.static_pass_side)
     "dynamic_avoidance": {"breached", "theta_obs", "theta_obs_v", "theta_dodge", "d_boundary", "delta_theta",
                           "theta_fault", "theta_boundary"},
     "necessity": {"breached", "trend", "block"},
@@ -123,6 +123,16 @@ class MovingObstaclesSpec(_Strict):
     dodge_wall_near_m: float = Field(ge=0, allow_inf_nan=False)
 
 
+class TurnCheckSpec(_Strict):
+    """The full-lock turn the controller checks against the avoided still obstacle
+    (preprocessing.swept_turn_clearance_m): the robot's own kinematics and how far to look."""
+
+    turning_radius_m: float = Field(gt=0, allow_inf_nan=False)
+    rear_axle_behind_centre_m: float = Field(ge=0, allow_inf_nan=False)
+    max_turn_deg: float = Field(gt=0, le=360, allow_inf_nan=False)
+    step_deg: float = Field(gt=0, le=45, allow_inf_nan=False)
+
+
 class SafetyBoundarySpec(_Strict):
     v_max_mps: float = Field(gt=0, allow_inf_nan=False)
     a_max_mps2: float = Field(gt=0, allow_inf_nan=False)
@@ -148,6 +158,7 @@ class HierarchyFile(_Strict):
     moving_obstacles: MovingObstaclesSpec
     safety_boundary: SafetyBoundarySpec
     equipment: EquipmentSpec
+    turn_check: TurnCheckSpec
     notes: Any = None  # free-form design notes; the controller ignores them
 
 

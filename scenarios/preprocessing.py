@@ -155,6 +155,54 @@ def predicted_clearance_m(
     return best
 
 
+# The heading changes at which swept_turn_clearance_m looks at the footprint: cos and sin
+# computed once, here, so that every controller (one robot, arrays, generated C) rotates by
+# the very same numbers (cos/sin of the sample angles: no libm call per sample to agree on).
+def turn_samples(max_turn_deg: float, step_deg: float) -> tuple[tuple[float, float], ...]:
+    """(cos φ, sin φ) for φ = 0, step, 2·step, … up to max_turn_deg (inclusive when it falls on a step)."""
+    count = int(math.floor(max_turn_deg / step_deg + 1e-9)) + 1
+    return tuple((math.cos(math.radians(k * step_deg)), math.sin(math.radians(k * step_deg))) for k in range(count))
+
+
+def swept_turn_clearance_m(
+    robot_minus_obstacle: tuple[float, float],
+    heading_rad: float,
+    radius_m: float,
+    footprint: tuple[float, float],
+    side: int,
+    turning_radius_m: float,
+    rear_axle_behind_centre_m: float,
+    samples: tuple[tuple[float, float], ...],
+) -> float:
+    """Least gap between a still obstacle and the footprint as the robot turns at full lock.
+
+    The robot drives forward at full lock toward ``side`` (+1 left, −1 right): its footprint
+    (length, width; centred on the robot's centre) rotates about the turning centre, on
+    that side of the rear axle at ``turning_radius_m``. The footprint is looked at after
+    each heading change in ``samples`` (:func:`turn_samples`); equivalently the obstacle is
+    rotated the other way about the turning centre, in the robot's frame. Whether a turn
+    toward the side an obstacle is on clears it is a matter of where it sits relative to
+    that centre (an obstacle abeam and close lies inside the inner circle the robot sweeps
+    round; one farther out meets the robot's side), which no rule on bearing and distance
+    alone can say.
+    """
+    c, s_ = math.cos(heading_rad), math.sin(heading_rad)
+    qx, qy = -robot_minus_obstacle[0], -robot_minus_obstacle[1]
+    x0, y0 = qx * c + qy * s_, -qx * s_ + qy * c                   # obstacle in the robot frame
+    cx, cy = -rear_axle_behind_centre_m, side * turning_radius_m     # turning centre, robot frame
+    ux, uy = x0 - cx, y0 - cy
+    hl, hw = footprint[0] / 2.0, footprint[1] / 2.0
+    best = math.inf
+    for cos_k, sin_k in samples:
+        sk = side * sin_k
+        x, y = cx + ux * cos_k + uy * sk, cy - ux * sk + uy * cos_k
+        dx, dy = abs(x) - hl, abs(y) - hw
+        ex, ey = max(dx, 0.0), max(dy, 0.0)
+        gap = math.sqrt(ex * ex + ey * ey) + min(max(dx, dy), 0.0) - radius_m
+        best = min(best, gap)
+    return best
+
+
 def dodge_direction_deg(
     robot_minus_obstacle: tuple[float, float],
     obstacle_velocity: tuple[float, float],
@@ -222,12 +270,13 @@ def _dodge_preference(direction_deg: float, theta_fault_deg: float, theta_bounda
 PASS_CLEARANCE_M = 0.05      # the clean-success clearance to obstacle and equipment
 PASS_FAULT_CLEAR_DEG = 10.0  # the fault line must miss the obstacle by this much more than its half-width
 PASS_TIE_DEG = 5.0           # an obstacle within this of dead ahead has no "natural" side
+PASS_TURN_PREFER_M = 0.01    # a full-lock turn that leaves 1 cm more room decides a tie (static_pass_side, 4.)
 PASS_TURN_RADIUS_M = 0.6     # the centre of mass's turn at the avoidance's L3 (0.25 m / tan 24 deg = 0.56 m) and the steering's lag
 
 
 def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distance_m: float, radius_m: float,
                      walls: list[tuple[float, float]], *, half_width_m: float, half_length_m: float,
-                     protection_margin_m: float) -> int:
+                     protection_margin_m: float, turn_clearance_m: tuple[float, float] | None = None) -> int:
     """Which side of a still obstacle to pass it on: +1 its left (turn left), −1 its right.
 
     Issue 10 (failure mode 4 and static-3), our design; the paper's Table 3 Z column uses
@@ -254,7 +303,13 @@ def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distan
        with 5 cm to spare; else the natural side (a stall at the wall, not a contact: a
        generated world, seed 1000 no. 73, hit its obstacle crossing too late).
     3. The natural side, unless the obstacle is within ``PASS_TIE_DEG`` of dead ahead.
-    4. The fault's side of the obstacle, sgn(θ_fault − θ_obs) with 0 read as left (the
+    4. The side whose full-lock turn leaves the more room (``turn_clearance_m``: left,
+       right, from :func:`swept_turn_clearance_m`), when they differ by ``PASS_TURN_PREFER_M``
+       or more: an obstacle dead ahead and near (a walker that stopped in front of the
+       robot) is cleared by one turn and not the other, and the fault's side does not know
+       which (issue 10, generated worlds: robots turning toward the fault's side met the
+       obstacle the other turn cleared by 4-9 cm).
+    5. The fault's side of the obstacle, sgn(θ_fault − θ_obs) with 0 read as left (the
        paper's Z cell, written relative to the obstacle so that turning does not flip it).
 
     ``walls`` are (distance m, bearing deg) of each equipment wall's nearest point, as for
@@ -283,6 +338,8 @@ def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distan
             return open_side
     if abs(theta_obs_deg) >= PASS_TIE_DEG:
         return natural
+    if turn_clearance_m is not None and abs(turn_clearance_m[0] - turn_clearance_m[1]) >= PASS_TURN_PREFER_M:
+        return 1 if turn_clearance_m[0] > turn_clearance_m[1] else -1
     return fault
 
 

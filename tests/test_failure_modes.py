@@ -299,10 +299,11 @@ def test_10_behind_a_slow_walker_the_robot_still_reaches_the_fault():
 # -- stalls found on the tuning worlds of seed 1600 (issue 10, second session) ---------------
 def _paper_beside_cells() -> list[str]:
     """--set items that put the paper's Table 3 cells back in the beside columns (MP -L1,
-    MN +L1, HP 0, HN 0) of both steering tables, both rows."""
+    MN +L1, HP 0, HN 0) of both steering tables, every row (F/M and N/VN, each with the
+    full-lock turn toward the obstacle blocked and clear)."""
     items = []
     for table, l1 in (("Table 3 (PC level)", "L1"), ("Table 3 (E level, enhanced)", "L1E")):
-        for row in (0, 1):
+        for row in (0, 1, 2, 3):
             cells = f"rules.static_avoidance.tables.{table}.rows.{row}.cells"
             items += [f"{cells}.MP=-{l1}", f"{cells}.MN=+{l1}", f"{cells}.HP=0", f"{cells}.HN=0"]
     return items
@@ -330,7 +331,9 @@ def test_11_beside_an_obstacle_near_the_fault_the_robot_steers_for_the_fault():
               and 60.0 <= abs(s.decision.assessments[0].theta_obs) <= 120.0]   # MP/MN/HP/HN alone from 60 deg
     assert beside, "the pillar was never beside the robot in avoidance"
     # What static avoidance asked for on those steps (equipment protection, which comes
-    # after it, may still turn the robot off the wall): pass_side is not read there.
+    # after it, may still turn the robot off the wall): pass_side is not read there; the
+    # full-lock turn toward the pillar taken as blocked (turn_clearance 0), where the file
+    # never turns toward it.
     fis = fuzzyspec.load(RULEBASES / "static_avoidance.yaml")
     asked = fis.evaluate({
         "breached": np.array([d.assessments[0].breached for d in beside]),
@@ -339,6 +342,7 @@ def test_11_beside_an_obstacle_near_the_fault_the_robot_steers_for_the_fault():
         "delta_theta": np.array([d.delta_theta for d in beside]),
         "theta_fault": np.array([d.theta_fault for d in beside]),
         "pass_side": np.ones(len(beside)),
+        "turn_clearance": np.zeros(len(beside)),
     })["steering"]
     pillar_side = np.sign([d.assessments[0].theta_obs for d in beside])
     fault = np.array([d.theta_fault for d in beside])

@@ -343,14 +343,17 @@ def _paper_pass_sides(d, col, tf, tb):
 BESIDE = {"MP": 1.0, "HP": 1.0, "MN": -1.0, "HN": -1.0}   # the obstacle's side in the beside columns
 
 
-def _beside_steering(fis, d, col, theta_fault, enhanced):
+def _beside_steering(fis, d, col, theta_fault, enhanced, turn_clear):
     """Departure (issue 10, the stalls of this session): with the obstacle beside (MP, MN,
     HP, HN) static avoidance steers toward the fault, at most L3, and never toward the
     obstacle's side; far from equipment (F, M) MP and MN still turn away by at least the
-    paper's L1 (MP -L1, MN +L1)."""
+    paper's L1 (MP -L1, MN +L1). With the obstacle abeam or behind (HP, HN) and a full-lock
+    turn toward its side clear of it (turn_clearance Clear), toward the fault on either side."""
     c, e = fis.constants, "E" if enhanced else ""
     obstacle_side = BESIDE[col]
     toward_fault = max(-c["L3" + e], min(c["L3" + e], c["K_SEEK"] * theta_fault))
+    if turn_clear and col in ("HP", "HN"):
+        return toward_fault
     away = -obstacle_side * c["L1" + e] if col in ("MP", "MN") and d in ("F", "M") else 0.0
     # the bound on the obstacle's side: `away` (-L1 / +L1) or straight ahead (0)
     return min(toward_fault, away) if obstacle_side > 0 else max(toward_fault, away)
@@ -358,7 +361,7 @@ def _beside_steering(fis, d, col, theta_fault, enhanced):
 
 def _static_points(fis, breached_label, cell_of, output):
     points, expected, where = [], [], []
-    for d, dt, col, (tf, tb) in itertools.product(T.D_BOUNDARY, T.DELTA, T.THETA7, SIGNALS):
+    for d, dt, col, (tf, tb), turn in itertools.product(T.D_BOUNDARY, T.DELTA, T.THETA7, SIGNALS, ("Blocked", "Clear")):
         cell, enhanced = cell_of(d, dt, col)
         for side in _paper_pass_sides(d, col, tf, tb):
             points.append({"breached": centre(fis, "breached", breached_label),
@@ -366,13 +369,14 @@ def _static_points(fis, breached_label, cell_of, output):
                            "d_boundary": centre(fis, "d_boundary", d),
                            "delta_theta": centre(fis, "delta_theta", dt),
                            "theta_fault": tf,
-                           "pass_side": side})
+                           "pass_side": side,
+                           "turn_clearance": centre(fis, "turn_clearance", turn)})
             if output == "steering" and col in BESIDE and breached_label != "S":
-                expected.append(_beside_steering(fis, d, col, tf, enhanced))
+                expected.append(_beside_steering(fis, d, col, tf, enhanced, turn == "Clear"))
             else:
                 expected.append(level(fis, cell, tf, tb, enhanced))
             where.append(f"breached={breached_label}, d_boundary={d}, delta_theta={dt}, theta_obs={col}, "
-                         f"theta_fault={tf:g}, theta_boundary={tb:g}, pass_side={side:g}")
+                         f"theta_fault={tf:g}, theta_boundary={tb:g}, pass_side={side:g}, turn_clearance={turn}")
     check(fis, output, points, expected, where)
 
 
@@ -386,7 +390,7 @@ def test_static_crossing_an_obstacles_front_turns_at_l3(systems, breached):
         for d in T.D_BOUNDARY:
             out = fis.evaluate({"breached": centre(fis, "breached", breached), "theta_obs": centre(fis, "theta_obs", col),
                                 "d_boundary": centre(fis, "d_boundary", d), "delta_theta": 90.0, "pass_side": side,
-                                "theta_fault": 90.0})
+                                "theta_fault": 90.0, "turn_clearance": 0.0})
             assert out["steering"] == pytest.approx(side * fis.constants["L3" + e]), (col, d)
 
 
@@ -481,8 +485,9 @@ def test_an_obstacle_dead_ahead_is_avoided_at_l3_on_the_side_chosen(systems):
     (tests/test_preprocessing.py)."""
     stat = systems["static_avoidance"]
     base = {"breached": centre(stat, "breached", "PC"), "theta_obs": 0.0, "delta_theta": 90.0}
-    for d, side, fault in itertools.product((1.0, 0.0), (1.0, -1.0), (-90.0, 0.0, 90.0)):   # whatever the fault
-        assert stat.evaluate(dict(base, d_boundary=d, pass_side=side, theta_fault=fault))["steering"] == \
+    for d, side, fault, turn in itertools.product((1.0, 0.0), (1.0, -1.0), (-90.0, 0.0, 90.0), (0.0, 0.5)):
+        assert stat.evaluate(dict(base, d_boundary=d, pass_side=side, theta_fault=fault,   # whatever the fault
+                                  turn_clearance=turn))["steering"] == \
             pytest.approx(side * stat.constants["L3"])
 
 
@@ -643,8 +648,9 @@ def test_the_forward_sector_never_averages_to_no_turn(systems):
     stat = systems["static_avoidance"]
     obs, d = np.meshgrid(np.linspace(-29.0, 29.0, 59), np.linspace(0.0, 1.0, 41))
     obs, d = obs.ravel(), d.ravel()
-    for side, fault in itertools.product((1.0, -1.0), (-90.0, 90.0)):   # the fault on either side
+    for side, fault, turn in itertools.product((1.0, -1.0), (-90.0, 90.0), (0.0, 0.5)):   # the fault on either side
         s = stat.evaluate({"breached": np.full_like(obs, centre(stat, "breached", "PC")), "theta_obs": obs,
                            "d_boundary": d, "delta_theta": np.full_like(obs, 120.0),
-                           "pass_side": np.full_like(obs, side), "theta_fault": np.full_like(obs, fault)})["steering"]
+                           "pass_side": np.full_like(obs, side), "theta_fault": np.full_like(obs, fault),
+                           "turn_clearance": np.full_like(obs, turn)})["steering"]
         assert np.all(side * s >= stat.constants["L2"] - TOL), s
