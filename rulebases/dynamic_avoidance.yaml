@@ -23,7 +23,7 @@ description: >-
   from near equipment, else the side that keeps the robot moving, else the fault's
   side, else left (the paper's head-on choice, Section 6.3). The paper's breached level
   (E / PC / S on d_obs / R_safe_dyn, Section 4.2.1) is kept, as are its levels: S ->
-  no steering and P5; E -> enhanced steering, and more braking where braking is the
+  no steering and P5 (NB where the way out is behind: see the S-level table); E -> enhanced steering, and more braking where braking is the
   answer (not less traction everywhere: slowing in front of an obstacle's path holds the
   robot in it). Equipment protection (the paper's Table 6 and its N/VN traction rule) is
   the equipment_protection stage, which caps every mode's traction inside the
@@ -87,9 +87,10 @@ outputs:
     range: {min: -0.2, max: 0.1}   # NBE .. P6
 
 rules:
-  # S level: no steering, traction P5 (paper 4.2.2).
+  # S level: no steering (paper 4.2.2); its traction P5 is the table "Dodge traction (S
+  # level)" below.
   - if: {breached: S}
-    then: {steering: 0, traction: P5}
+    then: {steering: 0}
 
 tables:
   # Steering: toward the way out. Straight ahead or behind no turn (speed does it);
@@ -117,6 +118,23 @@ tables:
   # The lateral distance gained while turning toward a way out beside grows with speed,
   # the turn radius does not depend on it; equipment protection still caps the traction
   # inside the protection boundary.
+  # S level (issue 10, fifth round; departs from the paper's P5 for every S case): P5
+  # where the way out is ahead or beside, NB where it is behind. The robot is in dynamic
+  # avoidance only when the necessity says the obstacle matters (a collision course), so
+  # outside the safety boundary too "let it pass" means stop: with P5 the S level's weight
+  # (breached 1.0-1.35) outvoted the PC level's brake, and a robot that had decided to stand
+  # at L = 1.2 drove on for 2.5 s toward the obstacle's path (moving-1700-0097: the walker
+  # passed it at 1.0 cm). Tuning seeds (600 per family), clean success moving / mixed 565 /
+  # 544 -> 566 / 545, obstacle contacts moving 5 -> 3 (mixed 6 -> 6); braking at 0 / -0.05
+  # / -0.2: within 1 of these, contacts 5 / 4 / 3. Per world it reshuffles: 4 runs cleaner,
+  # 1 (moving-1800-0113) stood for a walker the carry-on prediction cleared by 9.2 cm
+  # (under the 10 cm asked) and was passed at 0.7 cm.
+  - name: Dodge traction (S level)
+    output: traction
+    given: {breached: S}
+    columns: {input: theta_dodge, terms: [F, FL, L, BL, B, BR, R, FR]}
+    rows:
+      - cells: {F: P5, FL: P5, L: P5, BL: NB, B: NB, BR: NB, R: P5, FR: P5}
   - name: Dodge traction (PC level)
     output: traction
     given: {breached: PC}

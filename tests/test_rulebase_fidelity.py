@@ -471,11 +471,19 @@ def test_dynamic_avoidance_brakes_only_when_the_way_out_is_behind(systems, breac
 
 
 def test_dynamic_s_level(systems):
-    """Paper Section 4.2.2: S level, no steering and P5, whatever the way out."""
+    """Paper Section 4.2.2: S level, no steering and P5, whatever the way out; departure
+    (issue 10): where the way out is behind (BL, B, BR: let it pass) the S level brakes at NB
+    as the PC level does, so that its P5 cannot outvote the brake near the safety boundary."""
     fis = systems["dynamic_avoidance"]
     angles = np.array(list(T.SECTOR_ANGLE.values()))
     out = fis.evaluate({"breached": np.full_like(angles, centre(fis, "breached", "S")), "theta_dodge": angles})
-    assert np.allclose(out["steering"], 0.0) and np.allclose(out["traction"], fis.constants["P5"])
+    assert np.allclose(out["steering"], 0.0)
+    behind = np.isin(list(T.SECTOR_ANGLE), ["BL", "B", "BR"])
+    assert np.allclose(out["traction"][~behind], fis.constants["P5"])
+    assert np.allclose(out["traction"][behind], fis.constants["NB"])
+    # between S and PC (breached 1.0-1.35) a way out behind is never a push forward
+    blend = fis.evaluate({"breached": np.linspace(0.9, 1.5, 13), "theta_dodge": np.full(13, 180.0)})["traction"]
+    assert np.all(blend <= fis.constants["NB"] + TOL), blend
 
 
 def test_an_obstacle_dead_ahead_is_avoided_at_l3_on_the_side_chosen(systems):
