@@ -38,6 +38,19 @@ switching:
   # the switching to at most one a second (failure 7's test, tests/test_failure_modes.py).
   release_threshold: 0.47
   min_dwell_s: 1.0                 # and not before 1 s in avoidance (20 steps; a full-lock turn of ~12 deg at 0.05 m/s); entering avoidance is never delayed
+  # Issue 10, fifth round, our design: the necessity (Table 8) judges a still obstacle by
+  # distance, trend and block, as if the robot drove straight, and on the tuning worlds a
+  # robot closing on a walker that had stopped in front of it stayed in navigation until
+  # 0.22 m from it (necessity 0.33-0.47 at L = 0.7-0.8), where either full-lock turn passed
+  # it at 3-5 cm. Now the robot also avoids a still obstacle ahead (|theta_obs| < 90) once
+  # the better of its two full-lock turns past it (turn_check below; preprocessing.py
+  # swept_turn_clearance_m) would leave less than this. Tuning seeds (600 per family):
+  # mixed 545 at 0 (off) / 0.10, 547 at 0.15, 546 at 0.20; static, moving and navigation
+  # unchanged; no contact added. Three close passes (1.8-2.9 cm) became 8.8-9.3 cm; one robot
+  # that entered avoidance this way stalled boxed between the walker and a wall
+  # (mixed-1800-0116). Moving obstacles are left out (the swept check holds the obstacle
+  # still): counted with them, the same numbers.
+  escape_margin_m: 0.15
 
 moving_obstacles:
   # Issue 10, our design. The paper's block angle (Table 8) asks whether the obstacle lies

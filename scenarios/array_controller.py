@@ -129,7 +129,7 @@ class ArrayController:
         priority, necessity = self._choose(o, p)
         rows = np.arange(n)
         slot = np.maximum(priority, 0)
-        mode = self._switch(p, priority, necessity, o["moving"][rows, slot])
+        mode = self._switch(p, priority, necessity, o["moving"][rows, slot], self._escape(p, o, priority, slot))
         chosen = {k: o[k][rows, slot] for k in ("breached", "theta_obs", "theta_obs_v")}
         chosen["theta_dodge"] = o["dodge"][rows, slot]
         chosen["pass_side"] = self._pass_side(p, nav, o, slot, mode == STATIC)
@@ -269,15 +269,21 @@ class ArrayController:
     def _turn_clearance(self, p: Sensed, o: dict[str, np.ndarray], slot: np.ndarray, avoiding: np.ndarray) -> np.ndarray:
         """:meth:`HierarchicalController._turn_clearance` (preprocessing.swept_turn_clearance_m)
         for the robots avoiding a still obstacle, 0 for the rest; the same operations in the same order."""
+        rows = np.arange(len(p.heading))
+        return self._swept_arrays(p, slot, avoiding, np.where(o["theta_obs"][rows, slot] >= 0.0, 1.0, -1.0))
+
+    def _swept_arrays(self, p: Sensed, slot: np.ndarray, mask: np.ndarray, sides: np.ndarray) -> np.ndarray:
+        """preprocessing.swept_turn_clearance_m for the robots in ``mask`` past obstacle ``slot``,
+        toward ``sides`` (+1/-1 per robot); 0 for the rest; the same operations in the same order."""
         out = np.zeros(len(p.heading))
-        k = np.flatnonzero(avoiding)
+        k = np.flatnonzero(mask)
         if k.size == 0:
             return out
         m, tc = slot[k], self.h.spec.turn_check
         c, s_ = np.cos(p.heading[k]), np.sin(p.heading[k])
         qx, qy = -(p.centre_x[k] - p.obstacle_x[k, m]), -(p.centre_y[k] - p.obstacle_y[k, m])
         x0, y0 = qx * c + qy * s_, -qx * s_ + qy * c
-        side = np.where(o["theta_obs"][k, m] >= 0.0, 1.0, -1.0)
+        side = sides[k]
         cx, cy = -tc.rear_axle_behind_centre_m, side * tc.turning_radius_m
         ux, uy = (x0 - cx)[:, None], (y0 - cy)[:, None]
         sk = side[:, None] * self.turn_sin
@@ -306,15 +312,25 @@ class ArrayController:
                                                       "block": o["block"][some, k]}, some.size)["necessity"]
         return priority, necessity
 
-    def _switch(self, p: Sensed, priority: np.ndarray, necessity: np.ndarray, moving: np.ndarray) -> np.ndarray:
+    def _escape(self, p: Sensed, o: dict[str, np.ndarray], priority: np.ndarray, slot: np.ndarray) -> np.ndarray:
+        """:meth:`HierarchicalController._escape` for N robots."""
+        rows = np.arange(len(p.heading))
+        ahead = (priority >= 0) & ~o["moving"][rows, slot] & (np.abs(o["theta_obs"][rows, slot]) < 90.0)
+        left = self._swept_arrays(p, slot, ahead, np.ones(len(rows)))
+        right = self._swept_arrays(p, slot, ahead, -np.ones(len(rows)))
+        return np.where(ahead, np.maximum(left, right), np.inf)
+
+    def _switch(self, p: Sensed, priority: np.ndarray, necessity: np.ndarray, moving: np.ndarray,
+                escape: np.ndarray) -> np.ndarray:
         """:meth:`HierarchicalController._switch` for N robots: each robot's mode this step
-        (``moving``: whether its priority obstacle moves)."""
+        (``moving``: whether its priority obstacle moves; ``escape``: :meth:`_escape`)."""
         sw = self.h.switching
         rows = p.rows
         mode, since = self.mode[rows], self.since[rows]
         has = priority >= 0
         threshold = np.where(mode != NAV, sw.release_threshold, sw.avoid_threshold)
-        wanted = np.where(has & (necessity >= threshold), np.where(moving, DYNAMIC, STATIC), NAV)
+        wanted = np.where(has & ((necessity >= threshold) | (escape < sw.escape_margin_m)),
+                          np.where(moving, DYNAMIC, STATIC), NAV)
         fresh = np.isnan(since)
         dwelt = fresh | (p.t - np.where(fresh, p.t, since) >= sw.min_dwell_s - 1e-9)
         change = (wanted != mode) & ((wanted != NAV) | dwelt | ~has)

@@ -234,6 +234,7 @@ class _Writer:
                 ("MIN_DWELL_S", sw.min_dwell_s, "switching.min_dwell_s (no leaving a mode before)"),
                 ("DWELL_SLACK_S", slack, "the dwell counts as served this much early: the rounding of t"),
                 ("MOVING_SPEED_THRESHOLD_MPS", sw.moving_speed_threshold_mps, "switching.moving_speed_threshold_mps"),
+                ("ESCAPE_MARGIN_M", sw.escape_margin_m, "switching.escape_margin_m (avoid when the better full-lock turn leaves less)"),
                 ("DODGE_CLEARANCE_M", mo.dodge_clearance_m, "moving_obstacles.dodge_clearance_m"),
                 ("DODGE_HORIZON_S", mo.dodge_horizon_s, "moving_obstacles.dodge_horizon_s"),
                 ("DODGE_TIE_M", mo.dodge_tie_m, "moving_obstacles.dodge_tie_m"),
@@ -390,6 +391,17 @@ static {R} {p}ctl_pass_side({p}state *s, const {p}perception *p, const {p}obstac
     return ({R})s->pass_side[o->id];
 }
 
+/* _escape: the room the better of the two full-lock turns leaves past the priority obstacle;
+ * infinite when there is none, when it moves or when it is abeam or behind */
+static {R} {p}ctl_escape(const {p}state *s, const {p}perception *p, const {p}obstacle *o, const {p}assessment *a)
+{
+    {R} left, right;
+    if (!a || a->moving || {m:fabs}(a->theta_obs) >= {L:90}) return {INF};
+    left = {p}ctl_swept(s, p, o, 1);
+    right = {p}ctl_swept(s, p, o, -1);
+    return {p}pymax(left, right);
+}
+
 /* priority_of: the most urgent obstacle; ties: the smaller breached level, then the id */
 static int {p}ctl_priority_of(const {p}assessment *a, const {p}obstacle *o, int n)
 {
@@ -404,13 +416,15 @@ static int {p}ctl_priority_of(const {p}assessment *a, const {p}obstacle *o, int 
     return best;
 }
 
-/* _switch: T_avoid to enter avoidance, release_threshold to leave it, no change before
- * min_dwell_s in the current mode; avoidance starts at once, going back to navigation waits
- * out the dwell unless there is nothing left to avoid, and forgets the sides chosen */
-static int {p}ctl_switch({p}state *s, {R} t, {R} necessity, const {p}assessment *priority)
+/* _switch: T_avoid to enter avoidance, release_threshold to leave it, an escape below
+ * ESCAPE_MARGIN_M enters or holds it too, no change before min_dwell_s in the current mode;
+ * avoidance starts at once, going back to navigation waits out the dwell unless there is
+ * nothing left to avoid, and forgets the sides chosen */
+static int {p}ctl_switch({p}state *s, {R} t, {R} necessity, const {p}assessment *priority, {R} escape)
 {
     int k, wanted = {P}_NAVIGATION, avoiding = s->mode != {P}_NAVIGATION, dwelt;
-    if (priority && necessity >= (avoiding ? {P}_RELEASE_THRESHOLD : {P}_AVOID_THRESHOLD)) {
+    if (priority && (necessity >= (avoiding ? {P}_RELEASE_THRESHOLD : {P}_AVOID_THRESHOLD)
+                     || escape < {P}_ESCAPE_MARGIN_M)) {
         wanted = priority->moving ? {P}_AVOID_DYNAMIC : {P}_AVOID_STATIC;
     }
     dwelt = !s->has_since || t - s->since >= {P}_MIN_DWELL_S - {P}_DWELL_SLACK_S;
@@ -481,7 +495,8 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
         if (code) return code;
         d->necessity = s->necessity.necessity;
     }
-    mode = {p}ctl_switch(s, p->t, d->necessity, priority);
+    mode = {p}ctl_switch(s, p->t, d->necessity, priority,
+                         priority ? {p}ctl_escape(s, p, &p->obstacle[d->priority], priority) : {INF});
     if (mode == {P}_NAVIGATION) {
         code = {p}run_navigation(s, &nav);
         steering = s->navigation.steering;

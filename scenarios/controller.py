@@ -167,7 +167,8 @@ class HierarchicalController:
         if priority is not None:
             necessity = self._run("necessity", {"breached": priority.breached, "trend": priority.trend,
                                                 "block": priority.block})["necessity"]
-        mode = self._switch(p.t, necessity, priority)
+        escape = self._escape(p, priority)
+        mode = self._switch(p.t, necessity, priority, escape)
         if mode == NAVIGATION:
             out = self._run("navigation", nav)
         else:
@@ -219,12 +220,24 @@ class HierarchicalController:
             self._pass_sides[priority.name] = side
         return float(side)
 
-    def _switch(self, t: float, necessity: float, priority: ObstacleAssessment | None) -> str:
-        """The mode for this step: T_avoid to enter avoidance, release_threshold to leave it,
-        and no change before min_dwell_s in the current mode (switching block of the hierarchy)."""
+    def _escape(self, p: Perception, priority: ObstacleAssessment | None) -> float:
+        """The room the better of the two full-lock turns leaves past the priority obstacle (m):
+        switching.escape_margin_m. inf when there is none, when it moves (the swept check
+        holds it still) or when it is abeam or behind (no turn is needed to pass it)."""
+        if priority is None or priority.moving or abs(priority.theta_obs) >= 90.0:
+            return math.inf
+        o = next(o for o in p.obstacles if o.name == priority.name)
+        return max(self._swept(p, o, 1), self._swept(p, o, -1))
+
+    def _switch(self, t: float, necessity: float, priority: ObstacleAssessment | None, escape: float = math.inf) -> str:
+        """The mode for this step: T_avoid to enter avoidance, release_threshold to leave it, an
+        escape (the better full-lock turn past a still obstacle ahead) below escape_margin_m
+        enters or holds it too, and no change before min_dwell_s in the current mode
+        (switching block of the hierarchy)."""
         sw = self.h.switching
         avoiding = self._mode != NAVIGATION
-        wanted_avoid = priority is not None and necessity >= (sw.release_threshold if avoiding else sw.avoid_threshold)
+        wanted_avoid = priority is not None and (necessity >= (sw.release_threshold if avoiding else sw.avoid_threshold)
+                                                 or escape < sw.escape_margin_m)
         wanted = (AVOID_DYNAMIC if priority.moving else AVOID_STATIC) if wanted_avoid else NAVIGATION
         dwelt = self._since is None or t - self._since >= sw.min_dwell_s - 1e-9
         # Avoidance starts at once (safety first); going back to navigation waits out the dwell,

@@ -261,7 +261,10 @@ def test_wait_a_a_robot_letting_a_walker_pass_stops_short_of_its_path():
     """A head-on walker: the robot stops to let it by and, braking at NB (-0.10), is still
     standing 5 cm clear of it when it passes (at the old -0.05: 4.6 cm, not clean)."""
     name = "wait_a_stops_short_of_a_head_on_path"
-    before = _run_with(name, ["rules.dynamic_avoidance.constants.NB=-0.05", "rules.dynamic_avoidance.constants.NBE=-0.10"])
+    # the S level's braking (wait_b below) rescues this robot too: the old P5 there as well
+    s_level = [f"rules.dynamic_avoidance.tables.Dodge traction (S level).rows.0.cells.{k}=P5" for k in ("BL", "B", "BR")]
+    before = _run_with(name, ["rules.dynamic_avoidance.constants.NB=-0.05", "rules.dynamic_avoidance.constants.NBE=-0.10"]
+                       + s_level)
     assert before.metrics["outcome"] == "arrived" and not before.metrics["clean_success"]
     assert before.metrics["min_obstacle_clearance_m"]["overall"] < CLEAN
     result = run_world(name)
@@ -362,3 +365,69 @@ def test_12_a_turn_away_from_a_wall_uses_the_whole_lock():
     assert_clean(result)
     lock = math.degrees(result.world.profile.max_steering_rad)
     assert max(abs(s.steering) for s in result.samples[:200]) >= math.radians(lock - 0.1)
+
+
+# -- issue 10, fifth round: the swept full-lock turn (turn_check) --------------------------------
+def _beside_cells_blocked() -> list[str]:
+    """--set items that give static avoidance's "turn_clearance: Clear" rows the Blocked rows'
+    HP/HN cells (never toward the obstacle's side), as before the turn check."""
+    items = []
+    for table, e in (("Table 3 (PC level)", ""), ("Table 3 (E level, enhanced)", "E")):
+        for row in (1, 3):
+            cells = f"rules.static_avoidance.tables.{table}.rows.{row}.cells"
+            items += [f"{cells}.HP=max(-L3{e}, min(0, K_SEEK * theta_fault))",
+                      f"{cells}.HN=max(0, min(L3{e}, K_SEEK * theta_fault))"]
+    return items
+
+
+def _min_obstacle_clearance(result) -> float:
+    return result.metrics["min_obstacle_clearance_m"]["overall"]
+
+
+def test_turn_a_beside_an_obstacle_with_the_wall_ahead_the_robot_turns_for_the_fault_when_the_turn_clears():
+    """Boxed: the pillar abeam, the fault beyond it, the wall ahead on the other side. Held
+    straight beside the pillar the robot stopped at the wall; with the full-lock turn toward the
+    pillar's side clear of it, static avoidance turns for the fault and the robot arrives."""
+    before = _run_with("turn_a_boxed_beside_an_obstacle", _beside_cells_blocked())
+    assert before.metrics["outcome"] == "stalled"                      # the failure, reproduced
+    assert before.samples[-1].decision.d_boundary < 0.02                # at the protection boundary
+    assert before.metrics["final_fault_distance_m"] > 0.5
+    assert_clean(run_world("turn_a_boxed_beside_an_obstacle"))
+
+
+def test_tie_a_an_obstacle_dead_ahead_is_passed_on_the_side_whose_full_lock_turn_clears(monkeypatch):
+    """The pillar 5 deg off, 26 cm ahead: the fault's side (the old tie-break) sweeps within
+    3 cm of it and the robot hit it; the side whose full-lock turn leaves more room passes."""
+    from fuzzy_diag.scenarios import preprocessing
+
+    now = run_world("tie_a_turns_where_the_lock_clears")
+    assert_clean(now)
+    monkeypatch.setattr(preprocessing, "PASS_TURN_PREFER_M", math.inf)   # never decide a tie by the turns
+    before = run_world("tie_a_turns_where_the_lock_clears")
+    assert before.metrics["outcome"] == "collision"
+    first = next(s.decision for s in now.samples if s.decision.mode == "avoid_static")
+    assert abs(first.assessments[0].theta_obs) < preprocessing.PASS_TIE_DEG   # a tie: no natural side
+    assert first.steering_deg * first.theta_fault < 0.0                       # turning away from the fault's side
+
+
+def test_wait_b_outside_the_safety_boundary_a_robot_letting_an_obstacle_pass_brakes():
+    """A head-on walker, the way out behind: with the S level's P5 the robot drove on toward the
+    walker's path and was passed at 4.5 cm; braking at the S level too keeps 5 cm."""
+    items = [f"rules.dynamic_avoidance.tables.Dodge traction (S level).rows.0.cells.{k}=P5" for k in ("BL", "B", "BR")]
+    before = _run_with("wait_b_drove_on_at_the_s_level", items)
+    assert _min_obstacle_clearance(before) < 0.05
+    now = run_world("wait_b_drove_on_at_the_s_level")
+    assert_clean(now)
+    assert _min_obstacle_clearance(now) > _min_obstacle_clearance(before)
+
+
+def test_late_a_a_still_obstacle_ahead_is_avoided_while_a_full_lock_turn_still_clears_it():
+    """A walker stopped ahead: the necessity stayed below T_avoid until either full-lock turn
+    passed it within 5 cm (2.9 cm); escape_margin_m enters avoidance in time."""
+    before = _run_with("late_a_closed_on_a_stopped_walker", ["hierarchy.switching.escape_margin_m=0"])
+    assert _min_obstacle_clearance(before) < 0.05
+    now = run_world("late_a_closed_on_a_stopped_walker")
+    assert_clean(now)
+    entered = [s.decision for s in now.samples if s.decision.mode == "avoid_static"
+               and s.decision.necessity < 0.5 and s.decision.priority == "walker"]
+    assert entered, "avoidance of the stopped walker never began below T_avoid (the escape trigger)"

@@ -247,3 +247,64 @@ def test_a_way_out_into_near_equipment_becomes_carry_on_or_stand():
     assert pre.dodge_clear_of_equipment_deg(-60.0, wall_left, True, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == -60.0
     assert pre.dodge_clear_of_equipment_deg(130.0, wall_left, True, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == 130.0
     assert pre.dodge_clear_of_equipment_deg(100.0, wall_left, False, clearance_go_m=0.2, clearance_stop_m=0.0, **kw) == 100.0
+
+
+# -- swept_turn_clearance_m (issue 10, fifth round: the full-lock turn past a still obstacle) --
+def _swept(obstacle_xy, side, radius=0.15, heading=0.0, max_turn_deg=60.0):
+    """The footprint centred at the origin; ``obstacle_xy`` in the world."""
+    samples = pre.turn_samples(max_turn_deg, 2.0)
+    return pre.swept_turn_clearance_m((-obstacle_xy[0], -obstacle_xy[1]), heading, radius, (0.429, 0.19), side,
+                                      0.5, 0.125, samples)
+
+
+def _driven_clearance(obstacle_xy, side, radius=0.15, heading=0.0, max_turn_deg=60.0):
+    """The same turn driven on the robot model (scenarios/robot.py), wheels at the lock from the
+    start: the least footprint-obstacle clearance until the heading has changed by max_turn_deg."""
+    from fuzzy_diag.scenarios import geometry
+    from fuzzy_diag.scenarios.robot import PROFILES, Command, Robot, RobotState
+
+    profile = PROFILES["robocar-1-10"]
+    lock = side * profile.max_steering_rad
+    start = Robot.at_centre(profile, 0.0, 0.0, heading).state
+    robot = Robot(profile, RobotState(start.x, start.y, heading, 0.05, lock))
+    best = math.inf
+    while abs(robot.state.heading - heading) <= math.radians(max_turn_deg):
+        best = min(best, geometry.rectangle_circle_clearance(robot.footprint(), *obstacle_xy, radius))
+        robot.step(Command(0.05, lock), 0.02)
+    return best
+
+
+@pytest.mark.parametrize("obstacle, side", [((0.0, 0.55), 1), ((0.3, 0.75), 1), ((0.6, 0.0), -1), ((0.45, -0.2), -1),
+                                            ((0.2, 0.7), -1), ((0.7, 0.4), 1), ((-0.1, -0.5), -1)])
+def test_the_swept_turn_is_the_turn_the_robot_model_drives(obstacle, side):
+    """Frames, turning centre and side agree with the simulator: the swept clearance is the
+    least clearance of the footprint driven at full lock (2-deg sampling: within 1.5 cm)."""
+    for heading in (0.0, 2.0):
+        c, s_ = math.cos(heading), math.sin(heading)
+        world = (obstacle[0] * c - obstacle[1] * s_, obstacle[0] * s_ + obstacle[1] * c)
+        assert _swept(world, side, heading=heading) == pytest.approx(_driven_clearance(world, side, heading=heading),
+                                                                     abs=0.015)
+
+
+def test_a_turn_toward_an_obstacle_clears_it_inside_the_inner_circle_and_meets_it_on_the_path():
+    # abeam on the left, 0.2 m from the robot's side: inside the circle the inner side sweeps
+    # about the turning centre (0.5 m left of the rear axle), so the turn clears it
+    assert _swept((0.0, 0.095 + 0.2 + 0.15), 1) > 0.05
+    # where the centre is after 50 deg of the left turn (rear axle on its 0.5 m circle), clear
+    # of the footprint at the start: met
+    phi = math.radians(50.0)
+    rear = (-0.125 + 0.5 * math.sin(phi), 0.5 - 0.5 * math.cos(phi))
+    on_path = (rear[0] + 0.125 * math.cos(phi), rear[1] + 0.125 * math.sin(phi))
+    assert _swept(on_path, 1) < -0.1
+    assert _swept(on_path, -1) > 0.05        # the right turn leaves it (6.8 cm off at the start)
+    # mirror images: the same room
+    assert _swept((0.2, 0.6), 1) == pytest.approx(_swept((0.2, -0.6), -1), abs=1e-12)
+
+
+def test_pass_side_tie_goes_to_the_side_whose_full_lock_turn_leaves_more_room():
+    args = (2.0, 40.0, 0.5, 0.15, [])   # obstacle 2 deg left (a tie), fault 40 deg left
+    assert pre.static_pass_side(*args, **ROBOT) == 1                                      # the fault's side
+    assert pre.static_pass_side(*args, **ROBOT, turn_clearance_m=(0.03, 0.09)) == -1      # the right turn clears
+    assert pre.static_pass_side(*args, **ROBOT, turn_clearance_m=(0.09, 0.095)) == 1      # within 1 cm: the fault's side
+    # off the tie band the natural side stands, whatever the turns
+    assert pre.static_pass_side(20.0, 40.0, 0.5, 0.15, [], **ROBOT, turn_clearance_m=(0.2, 0.01)) == -1
