@@ -66,6 +66,7 @@ constants:
   D_APPROACH: {value: 0.6, unit: m, note: "the arrival steering is fully in charge within 0.6 m of the protection boundary, D = 0.9 m from the equipment: the circle from there that meets the wall square at the fault has radius D / sin(2 beta) >= 0.9 m, drivable (turning radius 0.5 m) whatever the fault's angle beta off the wall's normal (issue 10)"}
   D_AWAY: {value: 1.0, unit: m, note: "beyond 1.0 m from the protection boundary Table 1 steers alone (issue 10); between, the two blend"}
   K_ARRIVE: {value: 1.0, unit: deg/deg, note: "arrival steering: 1 deg of wheel angle per degree of heading error, full lock (L6) from L6 deg; 0.8 turned too late into the square approach on tuning worlds (one stall more in 79 failure-prone worlds, seed 1000)"}
+  K_KEEP: {value: 0.6, unit: "1", note: "fault behind: weight of the turn already under way (steering_prev at the lock counts 1) against the two preferences, which weigh -1..+1 (issue 10; see the table's comment). Below 1, so that a clear preference always wins"}
   TIE_DEG: {value: 3.0, unit: deg, note: "equipment within 3 deg of dead ahead: turning either way away from it is as good, so the tie goes to the side of the fault (issue 10)"}
 
 inputs:
@@ -126,6 +127,9 @@ inputs:
       Left:  {shape: triangle, a: TB_FRONT, b: TB_SIDE, c: TB_BACK}
       Right: {shape: triangle, a: -TB_BACK, b: -TB_SIDE, c: -TB_FRONT}
       Back:  {shape: trapezoid, a: TB_SIDE, b: TB_BACK, c: 240, d: 270}   # 240 = -120, 270 = -90 once wrapped
+
+signals:
+  steering_prev: {unit: deg, description: "the steering command of the previous control step (after equipment protection; 0 at the start): the fault-behind turn keeps its side across the reach blend (issue 10)"}
 
 outputs:
   steering:
@@ -192,13 +196,27 @@ tables:
   # written as a table of opposite full-lock cells, the T-S mean of "left" and "right"
   # where two cells overlap was no turn at all, and a generated robot drove straight out
   # of the cell away from a fault behind it.
+  # The turn under way (issue 10, fifth round): + K_KEEP * (steering_prev / L6, clipped to
+  # +-1) in the sign. Where the two preferences balance (the reach blend, d_boundary about
+  # 1.1 m with the fault well behind) the sign flipped with every few centimetres the robot
+  # moved toward or away from the wall: full lock left, full lock right, in turn, about
+  # straight on: a sliding mode that drove robots parallel to the wall out of the cell's
+  # open side (13 of the tuning worlds' stalls, 2 in navigation alone). Now the turn under
+  # way keeps its side while the preference for the other is weaker than K_KEEP. Tuning
+  # seeds (600 per family), clean success navigation / static / moving / mixed: K_KEEP 0
+  # (before) 591 / 571 / 566 / 547; 0.3 592 / 574 / 569 / 547; 0.4 593 / 573 / 569 / 548;
+  # 0.5 593 / 575 / 569 / 548; 0.6 593 / 575 / 569 / 546; 0.8 593 / 576 / 569 / 547; 1.0
+  # 589 / 573 / 565 / 545 (a robot can then keep a wrong turn for good); no contact added.
+  # 0.6 rather than 0.5: at 0.5 the sign cancels exactly at d_boundary = 1.0 m (0.5 + 1.5 -
+  # 2), where float and double arithmetic decide it differently (the generated C's float
+  # build, tests/test_codegen.py).
   - name: Table 1 (fault behind)
     output: steering
     columns: {input: theta_fault, terms: [HP, HN]}
     rows:
       - cells:   # HP's fault side is +1 (left), HN's -1; HP owns -180 exactly (the seam tie-break above)
-          HP: "side(1 + (side(TIE_DEG - theta_boundary) - 1) * min(1, max(0, (D_OPEN - d_boundary) / (D_OPEN - D_REACH))) * min(1, max(0, (abs(theta_fault) - 90) / BEHIND_SPAN_DEG))) * L6"
-          HN: "side(-1 + (side(-TIE_DEG - theta_boundary) + 1) * min(1, max(0, (D_OPEN - d_boundary) / (D_OPEN - D_REACH))) * min(1, max(0, (abs(theta_fault) - 90) / BEHIND_SPAN_DEG))) * L6"
+          HP: "side(1 + (side(TIE_DEG - theta_boundary) - 1) * min(1, max(0, (D_OPEN - d_boundary) / (D_OPEN - D_REACH))) * min(1, max(0, (abs(theta_fault) - 90) / BEHIND_SPAN_DEG)) + K_KEEP * max(-1, min(1, steering_prev / L6))) * L6"
+          HN: "side(-1 + (side(-TIE_DEG - theta_boundary) + 1) * min(1, max(0, (D_OPEN - d_boundary) / (D_OPEN - D_REACH))) * min(1, max(0, (abs(theta_fault) - 90) / BEHIND_SPAN_DEG)) + K_KEEP * max(-1, min(1, steering_prev / L6))) * L6"
 
   # The paper's rows "N, M/S" and "VN, M/S" are written as one row per label with the
   # same cells: with OR = max, a row [M, S] fires at only 0.5 where S and M cross
@@ -233,14 +251,14 @@ surfaces:
     output: steering
     x: theta_fault
     y: delta_theta
-    fixed: {d_boundary: 1.0, theta_boundary: 180.0}
+    fixed: {d_boundary: 1.0, theta_boundary: 180.0, steering_prev: 0.0}
   - name: Table 2 traction over fault angle and boundary distance (fault on the nearest equipment)
     output: traction
     x: theta_fault
     y: d_boundary
-    fixed: {delta_theta: 10.0, theta_boundary: 10.0}
+    fixed: {delta_theta: 10.0, theta_boundary: 10.0, steering_prev: 0.0}
   - name: Table 2 traction over fault angle and boundary distance (fault elsewhere)
     output: traction
     x: theta_fault
     y: d_boundary
-    fixed: {delta_theta: 120.0, theta_boundary: 150.0}
+    fixed: {delta_theta: 120.0, theta_boundary: 150.0, steering_prev: 0.0}

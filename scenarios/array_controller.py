@@ -113,6 +113,7 @@ class ArrayController:
         self.since = np.full(n_robots, np.nan)
         self.sides = np.zeros((n_robots, n_obstacles), dtype=np.int8)
         self.pass_sides = np.zeros((n_robots, n_obstacles), dtype=np.int8)  # still obstacles' (0: none)
+        self.steering_prev = np.zeros(n_robots)  # the last command's steering (deg), per robot slot
         tc = hierarchy.spec.turn_check
         self.turn_samples = pre.turn_samples(tc.max_turn_deg, tc.step_deg)
         self.turn_cos, self.turn_sin = np.array(self.turn_samples).T
@@ -124,7 +125,8 @@ class ArrayController:
                                 n)["theta_fault"]
         theta_boundary = self._equipment_bearing(p)
         nav = {"theta_fault": theta_fault, "theta_boundary": theta_boundary,
-               "delta_theta": pre.delta_theta_deg(theta_fault, theta_boundary), "d_boundary": p.boundary_distance}
+               "delta_theta": pre.delta_theta_deg(theta_fault, theta_boundary), "d_boundary": p.boundary_distance,
+               "steering_prev": self.steering_prev[p.rows]}
         o = self._assess(p, nav)
         priority, necessity = self._choose(o, p)
         rows = np.arange(n)
@@ -146,6 +148,7 @@ class ArrayController:
             steering[mine], traction[mine] = out["steering"], out["traction"]
         guarded = self._run("equipment_protection", dict(nav, steering_in=steering, traction_in=traction,
                                                          theta_obs=np.where(mode == NAV, 180.0, chosen["theta_obs"])), n)
+        self.steering_prev[p.rows] = guarded["steering"]
         decisions = Decisions(mode, theta_fault, theta_boundary, nav["d_boundary"], nav["delta_theta"], priority,
                               necessity, guarded["steering"], guarded["traction"], traction, **o)
         return guarded["traction"], np.radians(guarded["steering"]), decisions

@@ -40,7 +40,7 @@ MODES = ("NAVIGATION", "AVOID_STATIC", "AVOID_DYNAMIC")  # controller.py NAVIGAT
 # Every value the controller computes for a rule file (controller.py builds them as dicts).
 VALUES = tuple(f"I_{m}" for m in MICROPHONES) + (
     "theta_fault", "theta_boundary", "delta_theta", "d_boundary", "breached", "theta_obs", "theta_obs_v", "theta_dodge",
-    "pass_side", "turn_clearance", "trend", "block", "steering_in", "traction_in")
+    "pass_side", "turn_clearance", "steering_prev", "trend", "block", "steering_in", "traction_in")
 
 
 class ControllerCodegenError(RuntimeError):
@@ -183,7 +183,8 @@ class _Writer:
              f"signed char dodge_side[{P}_MAX_OBSTACLES];",
              f"signed char pass_side[{P}_MAX_OBSTACLES];  /* still obstacles' side to pass on (by id; 0: none) */",
              f"{R} turn_cos[{P}_TURN_SAMPLES], turn_sin[{P}_TURN_SAMPLES];  /* turn_samples, for turn_check */",
-             "int turn_count;", *[f"{p}_{role}_outputs {role};" for role in ROLES])
+             "int turn_count;", f"{R} steering_prev;  /* the last command's steering, deg (navigation's steering_prev) */",
+             *[f"{p}_{role}_outputs {role};" for role in ROLES])
         code.close(f" {p}_state;")("")
         code(f"/* Return codes: 0, {P}_ERR_TOO_MANY_OBSTACLES, {P}_ERR_OBSTACLE_ID (an id out of range or twice),",
              f" * {P}_ERR_TOO_MANY_WALLS, or a rule file's code with its role number",
@@ -296,8 +297,9 @@ static int {p}ctl_fault_azimuth_deg({p}state *s, const {p}perception *p, {p}valu
     return code;
 }
 
-/* navigation_inputs: theta_fault, theta_boundary (blended across corners), delta_theta, d_boundary */
-static void {p}ctl_navigation_inputs(const {p}perception *p, {R} theta_fault, {p}values *v)
+/* navigation_inputs: theta_fault, theta_boundary (blended across corners), delta_theta, d_boundary,
+ * steering_prev (the last command's steering) */
+static void {p}ctl_navigation_inputs(const {p}state *s, const {p}perception *p, {R} theta_fault, {p}values *v)
 {
     {p}wall nearest;
     nearest.distance = p->equipment_distance;
@@ -307,6 +309,7 @@ static void {p}ctl_navigation_inputs(const {p}perception *p, {R} theta_fault, {p
                                        : {p}equipment_bearing_deg(&nearest, 1, {P}_BEARING_BLEND_M);
     v->delta_theta = {p}delta_theta_deg(theta_fault, v->theta_boundary);
     v->d_boundary = p->boundary_distance;
+    v->steering_prev = s->steering_prev;
 }
 
 /* obstacle_inputs: breached level, trend and block angles of one obstacle, the way out of a
@@ -462,6 +465,7 @@ void {p}init({p}state *s)
     s->has_since = 0;
     s->since = {L:0};
     for (k = 0; k < {P}_MAX_OBSTACLES; k++) s->dodge_side[k] = s->pass_side[k] = 0;
+    s->steering_prev = {L:0};
     s->turn_count = {p}turn_samples({P}_TURN_MAX_DEG, {P}_TURN_STEP_DEG, s->turn_cos, s->turn_sin, {P}_TURN_SAMPLES);
 """ + "".join(f"    {{p}}{role}_reset(&s->{role});\n" for role in ROLES) + """}
 
@@ -479,7 +483,7 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
     if (!{p}ctl_ids_ok(p)) return {P}_ERR_OBSTACLE_ID;
     code = {p}ctl_fault_azimuth_deg(s, p, &nav, &theta_fault);
     if (code) return code;
-    {p}ctl_navigation_inputs(p, theta_fault, &nav);
+    {p}ctl_navigation_inputs(s, p, theta_fault, &nav);
     for (k = 0; k < p->n_obstacles; k++) {
         code = {p}ctl_obstacle_inputs(s, p, &p->obstacle[k], &nav, &d->assessment[k]);
         if (code) return code;
@@ -538,5 +542,6 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
     d->traction = s->equipment_protection.traction;
     d->mode_traction = traction;
     d->steering = {p}radians(d->steering_deg);
+    s->steering_prev = d->steering_deg;
     return 0;
 }"""

@@ -92,6 +92,7 @@ class HierarchicalController:
         # The side of each still obstacle the robot has chosen to pass it on (+1: its left),
         # kept while avoiding for the same reason (preprocessing.static_pass_side).
         self._pass_sides: dict[str, int] = {}
+        self._steering_prev = 0.0        # the last command's steering (deg): navigation's steering_prev
         tc = hierarchy.spec.turn_check
         self._turn_samples = pre.turn_samples(tc.max_turn_deg, tc.step_deg)
 
@@ -109,6 +110,7 @@ class HierarchicalController:
             "theta_boundary": theta_boundary,
             "delta_theta": pre.delta_theta_deg(theta_fault, theta_boundary),
             "d_boundary": p.equipment.boundary_distance,
+            "steering_prev": self._steering_prev,
         }
 
     def obstacle_inputs(self, p: Perception, o: ObstacleView, nav: dict[str, float]) -> ObstacleAssessment:
@@ -180,6 +182,7 @@ class HierarchicalController:
         guarded = self._run("equipment_protection", dict(nav, steering_in=out["steering"], traction_in=out["traction"],
                                                          theta_obs=180.0 if mode == NAVIGATION else priority.theta_obs))
         steering, traction = guarded["steering"], guarded["traction"]
+        self._steering_prev = steering
         decision = Decision(
             mode=mode,
             theta_fault=theta_fault,

@@ -37,7 +37,8 @@ ROLES = ("fault_azimuth", "navigation", "static_avoidance", "dynamic_avoidance",
 SUPPLIED: dict[str, set[str]] = {
     "fault_azimuth": {"I_" + m for m in
                       ("F SL ML BL L BBL BML BSL B BSR BMR BBR R BR MR SR".split())},
-    "navigation": {"theta_fault", "delta_theta", "d_boundary", "theta_boundary"},
+    "navigation": {"theta_fault", "delta_theta", "d_boundary", "theta_boundary",
+                   "steering_prev"},  # issue 10: the previous step's steering command (deg)
     "static_avoidance": {"breached", "theta_obs", "d_boundary", "delta_theta", "theta_fault", "theta_boundary",
                          "pass_side", "turn_clearance"},  # issue 10: +1/-1, the side to pass the obstacle on (preprocessing.static_pass_side)
     "dynamic_avoidance": {"breached", "theta_obs", "theta_obs_v", "theta_dodge", "d_boundary", "delta_theta",

@@ -178,8 +178,9 @@ def test_table_1_is_a_commented_array_with_the_files_numbers():
     behind_by = f"min(1, max(0, (abs(theta_fault) - 90) / {c['BEHIND_SPAN_DEG']:g}))"
     for slot, (sign, tie) in zip(slots, (("", "- 1"), ("-", "+ 1"))):   # HP's fault side +1, HN's -1
         computed = next(l for l in source.splitlines() if l.strip().startswith(f"e[{slot}] = "))
-        expected = (f"side({sign}1 + (((side({sign}{c['TIE_DEG']:g} - theta_boundary) {tie}) * {reach}) * {behind_by})) "
-                    f"* {c['L6']:g}")
+        keep = f"({c['K_KEEP']:g} * max(-1, min(1, steering_prev / {c['L6']:g})))"   # the turn under way
+        expected = (f"side(({sign}1 + (((side({sign}{c['TIE_DEG']:g} - theta_boundary) {tie}) * {reach}) * {behind_by})) "
+                    f"+ {keep}) * {c['L6']:g}")
         assert computed.endswith(f"/* {expected} */"), computed   # the file's expression, its constants filled in
 
 

@@ -431,3 +431,22 @@ def test_late_a_a_still_obstacle_ahead_is_avoided_while_a_full_lock_turn_still_c
     entered = [s.decision for s in now.samples if s.decision.mode == "avoid_static"
                and s.decision.necessity < 0.5 and s.decision.priority == "walker"]
     assert entered, "avoidance of the stopped walker never began below T_avoid (the escape trigger)"
+
+
+def _lock_flips(result) -> int:
+    """Steps on which navigation's steering went from one lock to the other."""
+    nav = [s.decision.steering_deg for s in result.samples if s.decision.mode == NAVIGATION]
+    return sum(1 for a, b in zip(nav, nav[1:]) if a * b < 0.0 and min(abs(a), abs(b)) > 20.0)
+
+
+def test_slide_a_with_the_fault_behind_the_turn_under_way_keeps_its_side():
+    """The fault behind, a wall ~1.1 m off where the two turn preferences balance: the full-lock
+    turn flipped side every few centimetres and the robot drove out of the cell's open side
+    (stalled 3.6 m from the fault); keeping the turn under way, it turns round and arrives."""
+    before = _run_with("slide_a_out_of_the_open_side", ["rules.navigation.constants.K_KEEP=0"])
+    assert before.metrics["outcome"] == "stalled" and before.metrics["final_fault_distance_m"] > 2.0
+    assert min(s.y for s in before.samples) < -0.5                      # out of the cell (its open side is y = 0)
+    assert _lock_flips(before) > 30
+    now = run_world("slide_a_out_of_the_open_side")
+    assert_clean(now)
+    assert _lock_flips(now) < 5

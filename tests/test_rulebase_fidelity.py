@@ -236,7 +236,7 @@ def test_table1_navigation_steering(systems):
                 # there, Table 1 depends on neither d_boundary nor where the equipment is
                 points.append({"theta_fault": centre(fis, "theta_fault", col),
                                "delta_theta": centre(fis, "delta_theta", dt),
-                               "d_boundary": d, "theta_boundary": tb})
+                               "d_boundary": d, "theta_boundary": tb, "steering_prev": 0.0})
                 expected.append(level(fis, row[col], 1.0, 1.0))
                 where.append(f"delta_theta={dt}, theta_fault={col}, d_boundary={d}, theta_boundary={tb:g}")
     check(fis, "steering", points, expected, where)
@@ -255,12 +255,14 @@ def test_arrival_steers_for_the_square_approach_near_the_faults_wall(systems):
         for col, sign, d in itertools.product(FRONT_HALF, (1.0, -1.0), (0.0, 0.3, c["D_APPROACH"])):
             tf = centre(fis, "theta_fault", col)
             tb = tf - sign * beta              # the wall's normal, beta off the fault
-            points.append({"theta_fault": tf, "delta_theta": beta, "d_boundary": d, "theta_boundary": tb})
+            points.append({"theta_fault": tf, "delta_theta": beta, "d_boundary": d, "theta_boundary": tb,
+                           "steering_prev": 0.0})
             e = (2 * tf - tb + 180.0) % 360.0 - 180.0
             expected.append(max(-c["L6"], min(c["L6"], c["K_ARRIVE"] * e)))
             where.append(f"delta_theta={dt}, theta_fault={col}, theta_boundary={tb:g}, d_boundary={d}")
     check(fis, "steering", points, expected, where)
-    square = fis.evaluate({"theta_fault": 0.0, "delta_theta": 0.0, "d_boundary": 0.2, "theta_boundary": 0.0})
+    square = fis.evaluate({"theta_fault": 0.0, "delta_theta": 0.0, "d_boundary": 0.2, "theta_boundary": 0.0,
+                           "steering_prev": 0.0})
     assert square["steering"] == pytest.approx(0.0)
 
 
@@ -276,7 +278,8 @@ def test_table2_navigation_traction(systems):
             for col, cell in row.items():
                 points.append({"theta_fault": centre(fis, "theta_fault", col),
                                "delta_theta": centre(fis, "delta_theta", dt),
-                               "d_boundary": centre(fis, "d_boundary", d), "theta_boundary": 90.0})
+                               "d_boundary": centre(fis, "d_boundary", d), "theta_boundary": 90.0,
+                               "steering_prev": 0.0})
                 expected.append(level(fis, cell, 1.0, 1.0))
                 where.append(f"d_boundary={d}, delta_theta={dt}, theta_fault={col}")
     assert covered == set(itertools.product(T.D_BOUNDARY, T.DELTA))
@@ -291,13 +294,14 @@ def test_table2_on_the_boundary_with_the_fault_to_one_side_creeps_on(systems):
     fis = systems["navigation"]
     for col in T.THETA7:
         out = fis.evaluate({"theta_fault": centre(fis, "theta_fault", col), "delta_theta": centre(fis, "delta_theta", "M"),
-                            "d_boundary": 0.0, "theta_boundary": 90.0})
+                            "d_boundary": 0.0, "theta_boundary": 90.0, "steering_prev": 0.0})
         assert out["traction"] == pytest.approx(fis.constants["P1"])
 
 
-def fault_behind(fis, theta_fault, theta_boundary, d_boundary):
+def fault_behind(fis, theta_fault, theta_boundary, d_boundary, steering_prev=0.0):
     return fis.evaluate({"theta_fault": theta_fault, "delta_theta": abs((theta_fault - theta_boundary + 180) % 360 - 180),
-                         "d_boundary": d_boundary, "theta_boundary": theta_boundary})["steering"]
+                         "d_boundary": d_boundary, "theta_boundary": theta_boundary,
+                         "steering_prev": steering_prev})["steering"]
 
 
 def test_navigation_fault_behind_turns_at_full_lock(systems):
@@ -323,7 +327,27 @@ def test_navigation_fault_behind_turns_away_from_equipment_within_reach(systems)
     for tf in np.linspace(95, 180, 18):
         for d in np.linspace(0.5, 1.5, 11):
             for tb in (60.0, 90.0, 120.0, -60.0, -90.0):
-                assert abs(fault_behind(fis, float(tf), tb, float(d))) == pytest.approx(l6)
+                for prev in (-l6, 0.0, 7.0, l6):
+                    assert abs(fault_behind(fis, float(tf), tb, float(d), prev)) == pytest.approx(l6)
+
+
+def test_navigation_fault_behind_keeps_the_turn_under_way_where_the_preferences_balance(systems):
+    """Departure (issue 10, fifth round): where "toward the fault" and "away from the wall in
+    reach" balance (the reach blend) the turn already under way (steering_prev) keeps its side,
+    instead of the sign flipping with every few centimetres (a sliding mode that drove robots
+    straight out of the cell); a clear preference still wins whatever the turn under way."""
+    fis = systems["navigation"]
+    c = fis.constants
+    l6 = c["L6"]
+    # fault 150 deg right-behind, wall on the right: toward the fault is right, away from the wall left
+    balance = c["D_OPEN"] - (c["D_OPEN"] - c["D_REACH"]) / 2     # the two weigh the same here
+    assert fault_behind(fis, -150.0, -90.0, balance, +l6) == pytest.approx(l6)
+    assert fault_behind(fis, -150.0, -90.0, balance, -l6) == pytest.approx(-l6)
+    for d in (balance - 0.03, balance + 0.03):                  # a few centimetres either way: kept
+        assert fault_behind(fis, -150.0, -90.0, d, +l6) == pytest.approx(l6)
+        assert fault_behind(fis, -150.0, -90.0, d, -l6) == pytest.approx(-l6)
+    assert fault_behind(fis, -150.0, -90.0, c["D_REACH"] - 0.2, -l6) == pytest.approx(l6)   # wall in reach: away
+    assert fault_behind(fis, -150.0, -90.0, c["D_OPEN"] + 0.5, +l6) == pytest.approx(-l6)   # beyond reach: toward the fault
 
 
 # ---------------------------------------------------------------------------------------
