@@ -388,7 +388,9 @@ def test_turn_a_beside_an_obstacle_with_the_wall_ahead_the_robot_turns_for_the_f
     """Boxed: the pillar abeam, the fault beyond it, the wall ahead on the other side. Held
     straight beside the pillar the robot stopped at the wall; with the full-lock turn toward the
     pillar's side clear of it, static avoidance turns for the fault and the robot arrives."""
-    before = _run_with("turn_a_boxed_beside_an_obstacle", _beside_cells_blocked())
+    # navigation's fault-behind turn keeping its side (slide_a below) rescues this robot too:
+    # that put back as well
+    before = _run_with("turn_a_boxed_beside_an_obstacle", _beside_cells_blocked() + ["rules.navigation.constants.K_KEEP=0"])
     assert before.metrics["outcome"] == "stalled"                      # the failure, reproduced
     assert before.samples[-1].decision.d_boundary < 0.02                # at the protection boundary
     assert before.metrics["final_fault_distance_m"] > 0.5
