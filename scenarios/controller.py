@@ -8,8 +8,12 @@ Each control step:
    level, then the name, so the choice is reproducible).
 3. Necessity for the priority obstacle (``necessity``). At or above T_avoid the robot
    avoids it, with ``dynamic_avoidance`` when the obstacle moves (its speed at least
-   ``moving_speed_threshold_mps``) and ``static_avoidance`` otherwise; below, or with
-   no obstacle at all, it navigates (``navigation``).
+   ``moving_speed_threshold_mps``) and ``static_avoidance`` otherwise; so too, for a still
+   obstacle ahead, once the better of the two full-lock turns past it would leave less
+   than ``switching.escape_margin_m`` (issue 10; ``turn_check``,
+   ``preprocessing.swept_turn_clearance_m``); otherwise, or with no obstacle at all, it
+   navigates (``navigation``, which also reads the previous step's steering command,
+   ``steering_prev``).
 4. Whatever controller ran, its command passes ``equipment_protection`` last (issue 10):
    on/inside the protection boundary with the equipment ahead the traction is capped
    at a brake, so no rule of any other file can drive the robot into the equipment.
