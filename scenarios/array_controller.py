@@ -318,6 +318,8 @@ class ArrayController:
     def _escape(self, p: Sensed, o: dict[str, np.ndarray], priority: np.ndarray, slot: np.ndarray) -> np.ndarray:
         """:meth:`HierarchicalController._escape` for N robots."""
         rows = np.arange(len(p.heading))
+        if self.h.switching.escape_margin_m <= 0.0:
+            return np.full(len(rows), np.inf)
         ahead = (priority >= 0) & ~o["moving"][rows, slot] & (np.abs(o["theta_obs"][rows, slot]) < 90.0)
         left = self._swept_arrays(p, slot, ahead, np.ones(len(rows)))
         right = self._swept_arrays(p, slot, ahead, -np.ones(len(rows)))

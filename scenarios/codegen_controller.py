@@ -395,11 +395,11 @@ static {R} {p}ctl_pass_side({p}state *s, const {p}perception *p, const {p}obstac
 }
 
 /* _escape: the room the better of the two full-lock turns leaves past the priority obstacle;
- * infinite when there is none, when it moves or when it is abeam or behind */
+ * infinite when there is none, when it moves, when it is abeam or behind, or with the margin 0 */
 static {R} {p}ctl_escape(const {p}state *s, const {p}perception *p, const {p}obstacle *o, const {p}assessment *a)
 {
     {R} left, right;
-    if (!a || a->moving || {m:fabs}(a->theta_obs) >= {L:90}) return {INF};
+    if ({P}_ESCAPE_MARGIN_M <= {L:0} || !a || a->moving || {m:fabs}(a->theta_obs) >= {L:90}) return {INF};
     left = {p}ctl_swept(s, p, o, 1);
     right = {p}ctl_swept(s, p, o, -1);
     return {p}pymax(left, right);

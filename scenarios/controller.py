@@ -230,13 +230,15 @@ class HierarchicalController:
     def _escape(self, p: Perception, priority: ObstacleAssessment | None) -> float:
         """The room the better of the two full-lock turns leaves past the priority obstacle (m):
         switching.escape_margin_m. inf when there is none, when it moves (the swept check
-        holds it still) or when it is abeam or behind (no turn is needed to pass it)."""
-        if priority is None or priority.moving or abs(priority.theta_obs) >= 90.0:
+        holds it still), when it is abeam or behind (no turn is needed to pass it) and when the
+        margin is 0 (the trigger off: not even an overlap counts)."""
+        if self.h.switching.escape_margin_m <= 0.0 or priority is None or priority.moving \
+                or abs(priority.theta_obs) >= 90.0:
             return math.inf
         o = next(o for o in p.obstacles if o.name == priority.name)
         return max(self._swept(p, o, 1), self._swept(p, o, -1))
 
-    def _switch(self, t: float, necessity: float, priority: ObstacleAssessment | None, escape: float = math.inf) -> str:
+    def _switch(self, t: float, necessity: float, priority: ObstacleAssessment | None, escape: float) -> str:
         """The mode for this step: T_avoid to enter avoidance, release_threshold to leave it, an
         escape (the better full-lock turn past a still obstacle ahead) below escape_margin_m
         enters or holds it too, and no change before min_dwell_s in the current mode

@@ -94,7 +94,7 @@ class SwitchingSpec(_Strict):
     min_dwell_s: float = Field(ge=0, allow_inf_nan=False)
     moving_speed_threshold_mps: float = Field(ge=0, allow_inf_nan=False)
     # Issue 10: avoid a still obstacle ahead, whatever the necessity, once the better of the
-    # two full-lock turns past it (turn_check) would leave less than this (0: never).
+    # two full-lock turns past it (turn_check) would leave less than this (0: off).
     escape_margin_m: float = Field(ge=0, allow_inf_nan=False)
 
     @model_validator(mode="after")
