@@ -51,6 +51,29 @@ switching:
   # (mixed-1800-0116). Moving obstacles are left out (the swept check holds the obstacle
   # still): counted with them, the same numbers.
   escape_margin_m: 0.15
+  # Issue 10, sixth round, our design: the same for a moving obstacle. Its way out
+  # (theta_dodge, moving_obstacles below) already predicts whether carrying straight on at
+  # v_max passes it with dodge_clearance_m, but the robot only looked once the necessity
+  # (Table 8) reached T_avoid, and walkers coming head-on or crossing were avoided seconds
+  # late: by then the robot had moved into their path, where carrying on would hit them
+  # and standing still left 1-4 cm (moving-1700-0080, a walker crossing from behind-right
+  # at 0.19 m/s: the prediction met it from t = 0, the necessity reached T_avoid at 8.25 s,
+  # the walker passed at 0.02 cm; now avoidance begins at 5.8 s, necessity 0.11, and it
+  # passes at 18 cm; tests/data/failure_modes/course_a_*). Now the robot also avoids a
+  # moving priority obstacle once that
+  # carry-on prediction passes it within this (0: off), if the obstacle is closing on the
+  # robot (its centre distance shrinking as the robot carries on; one near but drawing away
+  # behind is no reason to avoid it). Tuning seeds (600 per family), clean success moving /
+  # mixed at 0 (off) / 0.05 / 0.10 / 0.15 / 0.20: 569 / 572 / 572 / 574 / 573 and 546 / 551 /
+  # 551 / 551 / 551, navigation and static unchanged, obstacle contacts 10 / 9 / 10 / 10 /
+  # 10. 0.10 is dodge_clearance_m, the clearance the dodge itself asks of carrying on, so
+  # entering avoidance and the dodge's own "carry on" agree; at 0.10 eight worlds became
+  # clean and none got worse (0.15's two more, both head-on moving worlds, are within the
+  # noise of these counts). Only the priority obstacle is judged so: letting a moving
+  # obstacle the prediction meets take priority over a more urgent one that does not
+  # itself call for avoidance changed 2 worlds, one each way (mixed-1700-0153 cleaner,
+  # mixed-1600-0068 passed at 4.97 cm); not kept.
+  course_margin_m: 0.10
 
 moving_obstacles:
   # Issue 10, our design. The paper's block angle (Table 8) asks whether the obstacle lies

@@ -86,10 +86,11 @@ class Decisions:
     block: np.ndarray
     urgency: np.ndarray
     dodge: np.ndarray
+    carry_on: np.ndarray
 
     # ObstacleAssessment's fields after its name, in its order
     OBSTACLE_FIELDS = ("moving", "distance", "safety_radius", "breached", "theta_obs", "theta_obs_v", "trend",
-                       "block", "urgency", "dodge")
+                       "block", "urgency", "dodge", "carry_on")
 
     def decision(self, n: int, names: tuple[str, ...]) -> Decision:
         """Robot ``n``'s decision as the one-robot controller's object (``names``: its obstacles)."""
@@ -131,7 +132,8 @@ class ArrayController:
         priority, necessity = self._choose(o, p)
         rows = np.arange(n)
         slot = np.maximum(priority, 0)
-        mode = self._switch(p, priority, necessity, o["moving"][rows, slot], self._escape(p, o, priority, slot))
+        mode = self._switch(p, priority, necessity, o["moving"][rows, slot], self._escape(p, o, priority, slot),
+                            o["carry_on"][rows, slot])
         chosen = {k: o[k][rows, slot] for k in ("breached", "theta_obs", "theta_obs_v")}
         chosen["theta_dodge"] = o["dodge"][rows, slot]
         chosen["pass_side"] = self._pass_side(p, nav, o, slot, mode == STATIC)
@@ -194,7 +196,7 @@ class ArrayController:
         if mo.block == "collision_course":
             block = np.where(moving, pre.collision_course_deg(trend), block)
         breached = np.maximum(0.0, distance) / radius
-        dodge = self._dodge(p, nav, moving & p.present, intended)
+        dodge, carry_on = self._dodge(p, nav, moving & p.present, intended)
         urgency = np.zeros(breached.shape)
         pairs = np.nonzero(p.present)
         if pairs[0].size:
@@ -202,17 +204,18 @@ class ArrayController:
                                                    "block": block[pairs]}, pairs[0].size)["urgency"]
         return {"moving": moving, "distance": distance, "safety_radius": radius, "breached": breached,
                 "theta_obs": theta_obs, "theta_obs_v": theta_obs_v, "trend": trend, "block": block, "urgency": urgency,
-                "dodge": dodge}
+                "dodge": dodge, "carry_on": carry_on}
 
     def _dodge(self, p: Sensed, nav: dict[str, np.ndarray], moving: np.ndarray,
                intended: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
         """:func:`preprocessing.dodge_direction_deg` for every moving (robot, obstacle) pair
-        (0 elsewhere), each robot's committed sides read and updated as the controller does."""
+        (0 elsewhere), each robot's committed sides read and updated as the controller does,
+        and the carry-on prediction (ObstacleAssessment.carry_on; inf where still)."""
         mo = self.h.spec.moving_obstacles
-        dodge = np.zeros(moving.shape)
+        dodge, carry_on = np.zeros(moving.shape), np.full(moving.shape, np.inf)
         r, m = np.nonzero(moving)
         if r.size == 0:
-            return dodge
+            return dodge, carry_on
         heading = p.heading[r]
         px, py = p.centre_x[r] - p.obstacle_x[r, m], p.centre_y[r] - p.obstacle_y[r, m]
         ovx, ovy = p.obstacle_vx[r, m], p.obstacle_vy[r, m]
@@ -240,7 +243,8 @@ class ArrayController:
         way = np.where(still, pre.wrap_deg(np.degrees(np.arctan2(py, px) - heading)), np.where(side == 1, left, right))
         dodge[r, m] = _dodge_clear_of_equipment(way, nav["theta_boundary"][r], wall_near, go, stand, needed)
         self.sides[p.rows[r], m] = np.where(still, np.where(committed != 0, committed, 1), side)
-        return dodge
+        carry_on[r, m] = np.where(px * go_x + py * go_y > 0.0, go, np.inf)  # closing only (controller.py)
+        return dodge, carry_on
 
     def _pass_side(self, p: Sensed, nav: dict[str, np.ndarray], o: dict[str, np.ndarray], slot: np.ndarray,
                    avoiding: np.ndarray) -> np.ndarray:
@@ -326,15 +330,17 @@ class ArrayController:
         return np.where(ahead, np.maximum(left, right), np.inf)
 
     def _switch(self, p: Sensed, priority: np.ndarray, necessity: np.ndarray, moving: np.ndarray,
-                escape: np.ndarray) -> np.ndarray:
+                escape: np.ndarray, carry_on: np.ndarray) -> np.ndarray:
         """:meth:`HierarchicalController._switch` for N robots: each robot's mode this step
-        (``moving``: whether its priority obstacle moves; ``escape``: :meth:`_escape`)."""
+        (``moving``: whether its priority obstacle moves; ``escape``: :meth:`_escape`;
+        ``carry_on``: its priority obstacle's carry-on prediction)."""
         sw = self.h.switching
         rows = p.rows
         mode, since = self.mode[rows], self.since[rows]
         has = priority >= 0
         threshold = np.where(mode != NAV, sw.release_threshold, sw.avoid_threshold)
-        wanted = np.where(has & ((necessity >= threshold) | (escape < sw.escape_margin_m)),
+        wanted = np.where(has & ((necessity >= threshold) | (escape < sw.escape_margin_m)
+                                 | ((sw.course_margin_m > 0.0) & (carry_on < sw.course_margin_m))),
                           np.where(moving, DYNAMIC, STATIC), NAV)
         fresh = np.isnan(since)
         dwelt = fresh | (p.t - np.where(fresh, p.t, since) >= sw.min_dwell_s - 1e-9)

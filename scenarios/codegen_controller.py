@@ -163,7 +163,8 @@ class _Writer:
         code.open("typedef struct")
         code("int moving;", f"{R} distance, safety_radius, breached;",
              f"{R} theta_obs, theta_obs_v, trend, block;  /* deg */", f"{R} urgency;",
-             f"{R} dodge;  /* deg, theta_dodge: the way out of a moving obstacle's path (0 when still) */")
+             f"{R} dodge;  /* deg, theta_dodge: the way out of a moving obstacle's path (0 when still) */",
+             f"{R} carry_on;  /* m, the least gap carrying straight on at v_max (infinite: still, or drawing away) */")
         code.close(f" {p}_assessment;")("")
         code("/* What the controller decided and why (controller.py Decision) and the command. */").open("typedef struct")
         code(f"int mode;       /* {P}_NAVIGATION, {P}_AVOID_STATIC or {P}_AVOID_DYNAMIC */",
@@ -236,6 +237,7 @@ class _Writer:
                 ("DWELL_SLACK_S", slack, "the dwell counts as served this much early: the rounding of t"),
                 ("MOVING_SPEED_THRESHOLD_MPS", sw.moving_speed_threshold_mps, "switching.moving_speed_threshold_mps"),
                 ("ESCAPE_MARGIN_M", sw.escape_margin_m, "switching.escape_margin_m (avoid when the better full-lock turn leaves less)"),
+                ("COURSE_MARGIN_M", sw.course_margin_m, "switching.course_margin_m (avoid a moving obstacle the carry-on prediction passes within)"),
                 ("DODGE_CLEARANCE_M", mo.dodge_clearance_m, "moving_obstacles.dodge_clearance_m"),
                 ("DODGE_HORIZON_S", mo.dodge_horizon_s, "moving_obstacles.dodge_horizon_s"),
                 ("DODGE_TIE_M", mo.dodge_tie_m, "moving_obstacles.dodge_tie_m"),
@@ -325,6 +327,7 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
     a->theta_obs = {p}degrees(o->bearing);
     a->block = {p}block_angle_deg(nav->theta_fault, a->theta_obs);
     a->dodge = {L:0};
+    a->carry_on = {INF};
     if (a->moving) {
         v_rel = {p}relative_speed_mps(o->velocity_x, o->velocity_y, p->velocity_x, p->velocity_y);
         a->safety_radius = {p}dynamic_safety_radius_m(s->r_safe_static, {P}_K_S, v_rel, {P}_A_MAX_MPS2);
@@ -349,6 +352,8 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
                                           {P}_DODGE_TIE_M, nav->theta_fault, nav->theta_boundary,
                                           nav->d_boundary < {P}_DODGE_WALL_NEAR_M, s->dodge_side[o->id], &side);
         s->dodge_side[o->id] = (signed char)side;
+        if (apart_x * (o->velocity_x - intended_vx) + apart_y * (o->velocity_y - intended_vy) > {L:0})
+            a->carry_on = clearance_go;  /* closing only (controller.py) */
         a->dodge = {p}dodge_clear_of_equipment_deg(a->dodge, nav->theta_boundary,
                                                    nav->d_boundary < {P}_DODGE_WALL_NEAR_M, clearance_go,
                                                    clearance_stop, {P}_DODGE_CLEARANCE_M);
@@ -420,14 +425,15 @@ static int {p}ctl_priority_of(const {p}assessment *a, const {p}obstacle *o, int 
 }
 
 /* _switch: T_avoid to enter avoidance, release_threshold to leave it, an escape below
- * ESCAPE_MARGIN_M enters or holds it too, no change before min_dwell_s in the current mode;
+ * ESCAPE_MARGIN_M or a moving priority obstacle's carry-on prediction below COURSE_MARGIN_M
+ * enters or holds it too, no change before min_dwell_s in the current mode;
  * avoidance starts at once, going back to navigation waits out the dwell unless there is
  * nothing left to avoid, and forgets the sides chosen */
 static int {p}ctl_switch({p}state *s, {R} t, {R} necessity, const {p}assessment *priority, {R} escape)
 {
     int k, wanted = {P}_NAVIGATION, avoiding = s->mode != {P}_NAVIGATION, dwelt;
     if (priority && (necessity >= (avoiding ? {P}_RELEASE_THRESHOLD : {P}_AVOID_THRESHOLD)
-                     || escape < {P}_ESCAPE_MARGIN_M)) {
+                     || escape < {P}_ESCAPE_MARGIN_M || ({P}_COURSE_MARGIN_M > {L:0} && priority->carry_on < {P}_COURSE_MARGIN_M))) {
         wanted = priority->moving ? {P}_AVOID_DYNAMIC : {P}_AVOID_STATIC;
     }
     dwelt = !s->has_since || t - s->since >= {P}_MIN_DWELL_S - {P}_DWELL_SLACK_S;

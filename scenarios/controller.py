@@ -11,7 +11,9 @@ Each control step:
    ``moving_speed_threshold_mps``) and ``static_avoidance`` otherwise; so too, for a still
    obstacle ahead, once the better of the two full-lock turns past it would leave less
    than ``switching.escape_margin_m`` (issue 10; ``turn_check``,
-   ``preprocessing.swept_turn_clearance_m``); otherwise, or with no obstacle at all, it
+   ``preprocessing.swept_turn_clearance_m``), and for a moving one once carrying straight
+   on would pass it within ``switching.course_margin_m`` (its ``carry_on`` prediction);
+   otherwise, or with no obstacle at all, it
    navigates (``navigation``, which also reads the previous step's steering command,
    ``steering_prev``).
 4. Whatever controller ran, its command passes ``equipment_protection`` last (issue 10):
@@ -58,6 +60,7 @@ class ObstacleAssessment:
     block: float          # deg
     urgency: float
     dodge: float = 0.0    # deg, the way out of a moving obstacle's path (preprocessing.dodge_direction_deg)
+    carry_on: float = math.inf  # m, the least gap if the robot carried straight on at v_max (inf: still, or drawing away)
 
 
 @dataclass(frozen=True)
@@ -124,7 +127,7 @@ class HierarchicalController:
         distance = o.clearance if s.distance == "clearance" else o.centre_distance
         theta_obs = math.degrees(o.bearing)
         block = pre.block_angle_deg(theta_fault, theta_obs)
-        dodge = 0.0
+        dodge, carry_on = 0.0, math.inf
         if moving:
             v_rel = pre.relative_speed_mps(o.velocity, p.velocity)
             radius = pre.dynamic_safety_radius_m(self.r_safe_static, s.k_s, v_rel, s.a_max_mps2)
@@ -145,6 +148,10 @@ class HierarchicalController:
                 tie_m=mo.dodge_tie_m, theta_fault_deg=theta_fault, theta_boundary_deg=nav["theta_boundary"],
                 wall_near=nav["d_boundary"] < mo.dodge_wall_near_m, committed=self._dodge_sides.get(o.name))
             self._dodge_sides[o.name] = side
+            # Only an obstacle closing on the robot carrying on counts (its centre distance
+            # shrinking): one near now but drawing away, behind, is no reason to avoid it.
+            if apart[0] * go[0] + apart[1] * go[1] > 0.0:
+                carry_on = clearances[0]
             dodge = pre.dodge_clear_of_equipment_deg(
                 dodge, nav["theta_boundary"], nav["d_boundary"] < mo.dodge_wall_near_m,
                 clearance_go_m=clearances[0], clearance_stop_m=clearances[1], needed_m=mo.dodge_clearance_m)
@@ -155,7 +162,7 @@ class HierarchicalController:
         breached = pre.breached_level(distance, radius)
         urgency = self._run("urgency", {"breached": breached, "trend": trend, "block": block})["urgency"]
         return ObstacleAssessment(o.name, moving, distance, radius, breached, theta_obs, theta_obs_v,
-                                  trend, block, urgency, dodge)
+                                  trend, block, urgency, dodge, carry_on)
 
     @staticmethod
     def priority_of(assessments: list[ObstacleAssessment]) -> ObstacleAssessment | None:
@@ -241,12 +248,14 @@ class HierarchicalController:
     def _switch(self, t: float, necessity: float, priority: ObstacleAssessment | None, escape: float) -> str:
         """The mode for this step: T_avoid to enter avoidance, release_threshold to leave it, an
         escape (the better full-lock turn past a still obstacle ahead) below escape_margin_m
-        enters or holds it too, and no change before min_dwell_s in the current mode
-        (switching block of the hierarchy)."""
+        or a moving obstacle's carry-on prediction below course_margin_m enters or holds it
+        too, and no change before min_dwell_s in the current mode (switching block of the
+        hierarchy)."""
         sw = self.h.switching
         avoiding = self._mode != NAVIGATION
         wanted_avoid = priority is not None and (necessity >= (sw.release_threshold if avoiding else sw.avoid_threshold)
-                                                 or escape < sw.escape_margin_m)
+                                                 or escape < sw.escape_margin_m
+                                                 or 0.0 < sw.course_margin_m and priority.carry_on < sw.course_margin_m)
         wanted = (AVOID_DYNAMIC if priority.moving else AVOID_STATIC) if wanted_avoid else NAVIGATION
         dwelt = self._since is None or t - self._since >= sw.min_dwell_s - 1e-9
         # Avoidance starts at once (safety first); going back to navigation waits out the dwell,

@@ -84,6 +84,28 @@ def test_an_obstacle_coming_head_on_triggers_dynamic_avoidance(controller, clear
     assert decision.mode == AVOID_DYNAMIC, decision
 
 
+@pytest.mark.parametrize("centre", [(3.5, 2.5), (3.5, 2.9)], ids=["collision-course", "passes-at-3.5cm"])
+def test_a_moving_obstacle_the_carry_on_prediction_meets_is_avoided_below_t_avoid(centre):
+    """A walker 1.4-1.7 m off, front-right, crossing: the necessity is under T_avoid, but carrying
+    straight on at v_max would pass it within course_margin_m (10 cm), so the robot avoids it
+    now; with the margin 0 (off) it navigates on."""
+    h = load_hierarchy(HIERARCHY)
+    walker = [("walker", centre, (-0.1, 0.0), 0.15)]
+    _, decision = HierarchicalController(h).decide(scene(walker))
+    assert decision.necessity < h.switching.avoid_threshold
+    assert decision.assessments[0].carry_on < h.switching.course_margin_m
+    assert decision.mode == AVOID_DYNAMIC
+    off = HierarchicalController(load_hierarchy(HIERARCHY, overrides=["hierarchy.switching.course_margin_m=0"]))
+    assert off.decide(scene(walker))[1].mode == NAVIGATION
+
+
+def test_a_moving_obstacle_that_carrying_on_clears_does_not_trigger_avoidance(controller):
+    """Crossing 1 m ahead of the robot's path (its relative path misses the centre by 0.7 m)."""
+    _, decision = HierarchicalController(controller.h).decide(scene([("walker", (3.5, 3.5), (-0.1, 0.0), 0.15)]))
+    assert decision.assessments[0].carry_on > 0.10
+    assert decision.mode == NAVIGATION
+
+
 def test_a_stopped_obstacle_is_treated_as_static(controller):
     centre = at_bearing(0, 0.2145 + 0.05 + 0.15)
     _, decision = controller.decide(scene([("walker", centre, (0.0, -0.001), 0.15)]))

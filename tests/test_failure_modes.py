@@ -435,6 +435,22 @@ def test_late_a_a_still_obstacle_ahead_is_avoided_while_a_full_lock_turn_still_c
     assert entered, "avoidance of the stopped walker never began below T_avoid (the escape trigger)"
 
 
+def test_course_a_a_moving_obstacle_is_avoided_once_carrying_on_would_meet_it():
+    """A walker crossing from behind-right: the necessity reached T_avoid so late that the walker
+    passed at 0.02 cm; course_margin_m enters dynamic avoidance while the necessity is still
+    low, as soon as the carry-on prediction passes the walker within 10 cm."""
+    before = _run_with("course_a_crossing_walker_seen_late", ["hierarchy.switching.course_margin_m=0"])
+    assert _min_obstacle_clearance(before) < 0.05
+    first_before = next(s for s in before.samples if s.decision.mode == "avoid_dynamic")
+    assert first_before.decision.necessity >= 0.5                      # only the necessity started it
+    now = run_world("course_a_crossing_walker_seen_late")
+    assert_clean(now)
+    first = next(s for s in now.samples if s.decision.mode == "avoid_dynamic")
+    assert first.decision.necessity < 0.5 and first.t < first_before.t
+    walker = next(a for a in first.decision.assessments if a.name == "walker")
+    assert walker.carry_on < 0.10                                       # what started it
+
+
 def _lock_flips(result) -> int:
     """Steps on which navigation's steering went from one lock to the other."""
     nav = [s.decision.steering_deg for s in result.samples if s.decision.mode == NAVIGATION]
