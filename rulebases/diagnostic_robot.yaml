@@ -60,19 +60,24 @@ switching:
   # at 0.19 m/s: the prediction met it from t = 0, the necessity reached T_avoid at 8.25 s,
   # the walker passed at 0.02 cm; now avoidance begins at 5.8 s, necessity 0.11, and it
   # passes at 18 cm; tests/data/failure_modes/course_a_*). Now the robot also avoids a
-  # moving priority obstacle once that
-  # carry-on prediction passes it within this (0: off), if the obstacle is closing on the
-  # robot (its centre distance shrinking as the robot carries on; one near but drawing away
-  # behind is no reason to avoid it). Tuning seeds (600 per family), clean success moving /
-  # mixed at 0 (off) / 0.05 / 0.10 / 0.15 / 0.20: 569 / 572 / 572 / 574 / 573 and 546 / 551 /
-  # 551 / 551 / 551, navigation and static unchanged, obstacle contacts 10 / 9 / 10 / 10 /
-  # 10. 0.10 is dodge_clearance_m, the clearance the dodge itself asks of carrying on, so
-  # entering avoidance and the dodge's own "carry on" agree; at 0.10 eight worlds became
-  # clean and none got worse (0.15's two more, both head-on moving worlds, are within the
-  # noise of these counts). Only the priority obstacle is judged so: letting a moving
-  # obstacle the prediction meets take priority over a more urgent one that does not
-  # itself call for avoidance changed 2 worlds, one each way (mixed-1700-0153 cleaner,
-  # mixed-1600-0068 passed at 4.97 cm); not kept.
+  # moving priority obstacle once carrying straight on would pass it within this (0: off):
+  # at v_max (the dodge's own prediction) or at the robot's current velocity, whichever
+  # passes closer, each only while the obstacle closes on the robot (its centre distance
+  # shrinking; one near but drawing away behind is no reason to avoid it). Why both: near
+  # a wall or in a turn the robot is slower than v_max, and a walker catching it up from
+  # behind or the side looked, at v_max, as if it fell behind (moving-1800-0077: overtaken
+  # at 3.6 cm while navigating, necessity 0.33). Tuning seeds (600 per family), clean
+  # success moving / mixed with the v_max prediction alone, margin 0 (off) / 0.05 / 0.10 /
+  # 0.15 / 0.20: 569 / 572 / 572 / 574 / 573 and 546 / 551 / 551 / 551 / 551, obstacle
+  # contacts 10 / 9 / 10 / 10 / 10; with the current-velocity prediction too, at 0.10:
+  # 575 / 552, contacts 8. Navigation and static unchanged throughout. 0.10 is
+  # dodge_clearance_m, the clearance the dodge itself asks of carrying on, so entering
+  # avoidance and the dodge's "carry on" agree; at 0.10, 12 worlds became clean and none
+  # got worse (0.15's two more with the v_max prediction alone, both head-on moving worlds,
+  # are within the noise of these counts). Only the priority obstacle is judged so:
+  # letting a moving obstacle the prediction meets take priority over a more urgent one
+  # that does not itself call for avoidance changed 2 worlds, one each way
+  # (mixed-1700-0153 cleaner, mixed-1600-0068 passed at 4.97 cm); not kept.
   course_margin_m: 0.10
 
 moving_obstacles:

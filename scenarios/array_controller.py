@@ -243,7 +243,11 @@ class ArrayController:
         way = np.where(still, pre.wrap_deg(np.degrees(np.arctan2(py, px) - heading)), np.where(side == 1, left, right))
         dodge[r, m] = _dodge_clear_of_equipment(way, nav["theta_boundary"][r], wall_near, go, stand, needed)
         self.sides[p.rows[r], m] = np.where(still, np.where(committed != 0, committed, 1), side)
-        carry_on[r, m] = np.where(px * go_x + py * go_y > 0.0, go, np.inf)  # closing only (controller.py)
+        # HierarchicalController._carry_on: at v_max and as now, each while closing
+        now_x, now_y = ovx - p.velocity_x[r], ovy - p.velocity_y[r]
+        now = _predicted_clearance(px, py, now_x, now_y, heading, *shape)
+        carry_on[r, m] = np.minimum(np.where(px * go_x + py * go_y > 0.0, go, np.inf),
+                                    np.where(px * now_x + py * now_y > 0.0, now, np.inf))
         return dodge, carry_on
 
     def _pass_side(self, p: Sensed, nav: dict[str, np.ndarray], o: dict[str, np.ndarray], slot: np.ndarray,

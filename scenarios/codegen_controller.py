@@ -164,7 +164,7 @@ class _Writer:
         code("int moving;", f"{R} distance, safety_radius, breached;",
              f"{R} theta_obs, theta_obs_v, trend, block;  /* deg */", f"{R} urgency;",
              f"{R} dodge;  /* deg, theta_dodge: the way out of a moving obstacle's path (0 when still) */",
-             f"{R} carry_on;  /* m, the least gap carrying straight on at v_max (infinite: still, or drawing away) */")
+             f"{R} carry_on;  /* m, the least gap carrying straight on, at v_max or as now (infinite: still, or drawing away) */")
         code.close(f" {p}_assessment;")("")
         code("/* What the controller decided and why (controller.py Decision) and the command. */").open("typedef struct")
         code(f"int mode;       /* {P}_NAVIGATION, {P}_AVOID_STATIC or {P}_AVOID_DYNAMIC */",
@@ -321,6 +321,7 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
 {
     {p}values v;
     {R} v_rel, own_vx, own_vy, intended_vx, intended_vy, apart_x, apart_y, clearance_go, clearance_stop;
+    {R} now_vx, now_vy, clearance_now;
     int code, side;
     a->moving = {p}norm(o->velocity_x, o->velocity_y) >= {P}_MOVING_SPEED_THRESHOLD_MPS;
     a->distance = {P}_D_OBS_IS_CLEARANCE ? o->clearance : o->centre_distance;
@@ -352,8 +353,16 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
                                           {P}_DODGE_TIE_M, nav->theta_fault, nav->theta_boundary,
                                           nav->d_boundary < {P}_DODGE_WALL_NEAR_M, s->dodge_side[o->id], &side);
         s->dodge_side[o->id] = (signed char)side;
+        /* _carry_on: at v_max and at the current velocity, each while the obstacle closes */
         if (apart_x * (o->velocity_x - intended_vx) + apart_y * (o->velocity_y - intended_vy) > {L:0})
-            a->carry_on = clearance_go;  /* closing only (controller.py) */
+            a->carry_on = clearance_go;
+        now_vx = o->velocity_x - p->velocity_x;
+        now_vy = o->velocity_y - p->velocity_y;
+        if (apart_x * now_vx + apart_y * now_vy > {L:0}) {
+            clearance_now = {p}predicted_clearance_m(apart_x, apart_y, now_vx, now_vy, p->heading, o->radius,
+                                                     p->length, p->width, {P}_DODGE_HORIZON_S, {P}_CLEARANCE_SAMPLES);
+            a->carry_on = {p}pymin(a->carry_on, clearance_now);
+        }
         a->dodge = {p}dodge_clear_of_equipment_deg(a->dodge, nav->theta_boundary,
                                                    nav->d_boundary < {P}_DODGE_WALL_NEAR_M, clearance_go,
                                                    clearance_stop, {P}_DODGE_CLEARANCE_M);

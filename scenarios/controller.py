@@ -12,7 +12,8 @@ Each control step:
    obstacle ahead, once the better of the two full-lock turns past it would leave less
    than ``switching.escape_margin_m`` (issue 10; ``turn_check``,
    ``preprocessing.swept_turn_clearance_m``), and for a moving one once carrying straight
-   on would pass it within ``switching.course_margin_m`` (its ``carry_on`` prediction);
+   on (at v_max or at its current velocity) would pass it within
+   ``switching.course_margin_m`` (its ``carry_on`` prediction);
    otherwise, or with no obstacle at all, it
    navigates (``navigation``, which also reads the previous step's steering command,
    ``steering_prev``).
@@ -60,7 +61,7 @@ class ObstacleAssessment:
     block: float          # deg
     urgency: float
     dodge: float = 0.0    # deg, the way out of a moving obstacle's path (preprocessing.dodge_direction_deg)
-    carry_on: float = math.inf  # m, the least gap if the robot carried straight on at v_max (inf: still, or drawing away)
+    carry_on: float = math.inf  # m, the least gap carrying straight on, at v_max or as now (inf: still, or drawing away)
 
 
 @dataclass(frozen=True)
@@ -148,10 +149,7 @@ class HierarchicalController:
                 tie_m=mo.dodge_tie_m, theta_fault_deg=theta_fault, theta_boundary_deg=nav["theta_boundary"],
                 wall_near=nav["d_boundary"] < mo.dodge_wall_near_m, committed=self._dodge_sides.get(o.name))
             self._dodge_sides[o.name] = side
-            # Only an obstacle closing on the robot carrying on counts (its centre distance
-            # shrinking): one near now but drawing away, behind, is no reason to avoid it.
-            if apart[0] * go[0] + apart[1] * go[1] > 0.0:
-                carry_on = clearances[0]
+            carry_on = self._carry_on(p, o, apart, go, clearances[0])
             dodge = pre.dodge_clear_of_equipment_deg(
                 dodge, nav["theta_boundary"], nav["d_boundary"] < mo.dodge_wall_near_m,
                 clearance_go_m=clearances[0], clearance_stop_m=clearances[1], needed_m=mo.dodge_clearance_m)
@@ -163,6 +161,21 @@ class HierarchicalController:
         urgency = self._run("urgency", {"breached": breached, "trend": trend, "block": block})["urgency"]
         return ObstacleAssessment(o.name, moving, distance, radius, breached, theta_obs, theta_obs_v,
                                   trend, block, urgency, dodge, carry_on)
+
+    def _carry_on(self, p: Perception, o: ObstacleView, apart: tuple[float, float], go: tuple[float, float],
+                  clearance_go: float) -> float:
+        """ObstacleAssessment.carry_on: the lesser of the least gaps carrying straight on at v_max
+        (``clearance_go``, the dodge's) and at the robot's current velocity (slower near walls and
+        in turns, where the v_max prediction outruns an obstacle that catches the robot up). Each
+        counts only while the obstacle closes (its centre distance shrinking): one near now but
+        drawing away is no reason to avoid it."""
+        now = (o.velocity[0] - p.velocity[0], o.velocity[1] - p.velocity[1])
+        at_v_max = clearance_go if apart[0] * go[0] + apart[1] * go[1] > 0.0 else math.inf
+        if apart[0] * now[0] + apart[1] * now[1] <= 0.0:
+            return at_v_max
+        at_now = pre.predicted_clearance_m(apart, now, p.heading, o.radius, p.footprint,
+                                           self.h.spec.moving_obstacles.dodge_horizon_s)
+        return min(at_v_max, at_now)
 
     @staticmethod
     def priority_of(assessments: list[ObstacleAssessment]) -> ObstacleAssessment | None:

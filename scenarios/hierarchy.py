@@ -96,8 +96,9 @@ class SwitchingSpec(_Strict):
     # Issue 10: avoid a still obstacle ahead, whatever the necessity, once the better of the
     # two full-lock turns past it (turn_check) would leave less than this (0: off).
     escape_margin_m: float = Field(ge=0, allow_inf_nan=False)
-    # Issue 10: avoid a moving obstacle, whatever the necessity, once carrying straight on at
-    # v_max would pass it within this over the dodge horizon (moving_obstacles; 0: off).
+    # Issue 10: avoid a moving obstacle, whatever the necessity, once carrying straight on (at
+    # v_max or at the current velocity) would pass it within this over the dodge horizon
+    # (moving_obstacles; 0: off).
     course_margin_m: float = Field(ge=0, allow_inf_nan=False)
 
     @model_validator(mode="after")

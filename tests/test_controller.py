@@ -99,6 +99,18 @@ def test_a_moving_obstacle_the_carry_on_prediction_meets_is_avoided_below_t_avoi
     assert off.decide(scene(walker))[1].mode == NAVIGATION
 
 
+@pytest.mark.parametrize("speed, avoids", [(0.02, True), (0.1, False)])
+def test_a_walker_catching_up_a_slow_robot_is_judged_at_the_robot_s_own_speed(controller, speed, avoids):
+    """A walker 0.9 m behind at 0.08 m/s: at v_max (0.1 m/s) the robot would draw away from it,
+    but a robot creeping at 0.02 m/s (near a wall, in a turn) is caught up; the carry-on
+    prediction at its current velocity meets the walker and the robot avoids it."""
+    walker = [("walker", at_bearing(180, 0.9), (0.0, 0.08), 0.15)]
+    _, decision = HierarchicalController(controller.h).decide(scene(walker, speed=speed))
+    assert decision.necessity < controller.h.switching.avoid_threshold
+    assert (decision.mode == AVOID_DYNAMIC) is avoids
+    assert (decision.assessments[0].carry_on < 0.0) is avoids          # a collision course at 0.02 m/s
+
+
 def test_a_moving_obstacle_that_carrying_on_clears_does_not_trigger_avoidance(controller):
     """Crossing 1 m ahead of the robot's path (its relative path misses the centre by 0.7 m)."""
     _, decision = HierarchicalController(controller.h).decide(scene([("walker", (3.5, 3.5), (-0.1, 0.0), 0.15)]))
