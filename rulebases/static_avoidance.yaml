@@ -77,6 +77,7 @@ constants:
   P2E: {value: 0.030, unit: m/s^2, note: "E level of P2: half (issue 5 tuning: was 0.020)"}
   P1E: {value: 0.025, unit: m/s^2, note: "E level of P1: half (issue 5 tuning: was 0.0125)"}
   N1E: {value: -0.020, unit: m/s^2, note: "E level of N1: twice the braking (issue 5 tuning: was -0.100)"}
+  N_GIVE: {value: -0.10, unit: m/s^2, note: "giving way to a moving obstacle (issue 10, sixth round; see the rule give_way: Present): dynamic_avoidance.yaml's NB, the brake of its own 'let it pass'; from 0.04 m/s (static avoidance's usual speed) the robot stops within about 1 cm"}
   # --- breached-level breakpoints (L = d_obs / R_safe, dimensionless; paper Fig. 12
   # gives no numbers; S only when L > 1, i.e. outside the safety boundary) -------------
   B_E: {value: 0.30, unit: "1", note: "E fully true below 0.3: the obstacle is inside 30% of the safety radius"}
@@ -138,6 +139,14 @@ inputs:
       Blocked: {shape: left_shoulder, a: TC_BLOCKED, b: TC_CLEAR}
       Clear: {shape: right_shoulder, a: TC_BLOCKED, b: TC_CLEAR}
 
+  give_way:
+    unit: "1"
+    description: "1 when a moving obstacle closes on the robot that carrying on would meet and standing still lets by (controller.py, ObstacleAssessment.give_way), else 0"
+    range: {min: 0, max: 1}
+    terms:
+      Absent: {shape: left_shoulder, a: 0, b: 1}    # (not Yes/No: YAML 1.1 tools read those as booleans)
+      Present: {shape: right_shoulder, a: 0, b: 1}
+
 signals:
   theta_fault: {unit: deg, description: "fault azimuth, robot frame: the beside-obstacle columns steer toward it (issue 10)"}
   pass_side: {unit: "1"}        # +1 / -1: pass the obstacle on its left / right (see description; issue 10)
@@ -153,7 +162,29 @@ outputs:
 rules:
   # S level (obstacle outside the safety boundary): no steering, traction P5 (paper 4.1.2).
   - if: {breached: S}
-    then: {steering: 0, traction: P5}
+    then: {steering: 0}
+  - if: {breached: S, give_way: Absent}
+    then: {traction: P5}
+  # Giving way (issue 10, sixth round; our design, the paper avoids one obstacle at a time):
+  # while this file avoids a still obstacle, a walker may be closing on the robot from
+  # elsewhere, and static avoidance, which sees only the still obstacle, drove on into its
+  # path (on the tuning worlds: walkers passing at 1-3 cm while the robot went round a
+  # pillar). give_way is 1 when a moving obstacle closes on the robot, carrying straight on
+  # would pass it within switching.course_margin_m and standing still would keep
+  # moving_obstacles.dodge_clearance_m (the dodge's own "stand" choice); then the robot
+  # brakes (N_GIVE) and steers as before: a still obstacle does not come closer to a robot
+  # that stops. Every traction row and table below holds only with give_way Absent, so at 1
+  # this rule alone sets the traction and at 0 it changes nothing. The walker's closest
+  # approach to a standing robot must fall within the dodge horizon (10 s): a standing
+  # prediction cut off before the walker comes by says nothing (mixed-1800-0053 stood for a
+  # walker 2.6 m off and was passed at 1.2 cm). Tuning seeds (600 per family): mixed 552 ->
+  # 555 (4 cleaner, e.g. tests/data/failure_modes/give_a_*; 1 worse: mixed-1800-0094 stood
+  # at its start, 16 cm from a pillar, for an overtaking walker and afterwards passed the
+  # pillar at 4.2 cm), navigation, static and moving unchanged, no contact added; without
+  # the horizon condition 554. A priority switch instead (dynamic avoidance of the walker,
+  # its steering with it; measured without the horizon condition): 554.
+  - if: {give_way: Present}
+    then: {traction: N_GIVE}
 
 tables:
   # ---- steering ---------------------------------------------------------------------
@@ -228,7 +259,7 @@ tables:
   # the rows' strengths add up exactly to the VN membership (see navigation.yaml).
   - name: Table 4 (PC level)
     output: traction
-    given: {breached: PC}
+    given: {breached: PC, give_way: Absent}
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
       - when: {d_boundary: [F, M], delta_theta: any}
@@ -244,7 +275,7 @@ tables:
 
   - name: Table 4 (E level, less forward traction, more braking)
     output: traction
-    given: {breached: E}
+    given: {breached: E, give_way: Absent}
     columns: {input: theta_obs, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
       - when: {d_boundary: [F, M], delta_theta: any}
@@ -266,14 +297,14 @@ surfaces:
     output: steering
     x: theta_obs
     y: breached
-    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0, turn_clearance: 0.0}
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0, turn_clearance: 0.0, give_way: 0.0}
   - name: Table 3 steering over obstacle bearing and boundary distance (passing on the left)
     output: steering
     x: theta_obs
     y: d_boundary
-    fixed: {breached: 0.6, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0, turn_clearance: 0.0}
+    fixed: {breached: 0.6, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0, turn_clearance: 0.0, give_way: 0.0}
   - name: Tables 4 and E-level traction over obstacle bearing and breached level
     output: traction
     x: theta_obs
     y: breached
-    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0, turn_clearance: 0.0}
+    fixed: {d_boundary: 1.0, delta_theta: 120.0, pass_side: 1.0, theta_fault: 90.0, turn_clearance: 0.0, give_way: 0.0}

@@ -87,10 +87,11 @@ class Decisions:
     urgency: np.ndarray
     dodge: np.ndarray
     carry_on: np.ndarray
+    give_way: np.ndarray
 
     # ObstacleAssessment's fields after its name, in its order
     OBSTACLE_FIELDS = ("moving", "distance", "safety_radius", "breached", "theta_obs", "theta_obs_v", "trend",
-                       "block", "urgency", "dodge", "carry_on")
+                       "block", "urgency", "dodge", "carry_on", "give_way")
 
     def decision(self, n: int, names: tuple[str, ...]) -> Decision:
         """Robot ``n``'s decision as the one-robot controller's object (``names``: its obstacles)."""
@@ -138,6 +139,7 @@ class ArrayController:
         chosen["theta_dodge"] = o["dodge"][rows, slot]
         chosen["pass_side"] = self._pass_side(p, nav, o, slot, mode == STATIC)
         chosen["turn_clearance"] = self._turn_clearance(p, o, slot, mode == STATIC)
+        chosen["give_way"] = np.where((mode == STATIC) & (o["give_way"] & p.present).any(axis=1), 1.0, 0.0)
         steering, traction = np.zeros(n), np.zeros(n)
         for code, role in ((NAV, "navigation"), (STATIC, "static_avoidance"), (DYNAMIC, "dynamic_avoidance")):
             mine = np.flatnonzero(mode == code)
@@ -196,7 +198,7 @@ class ArrayController:
         if mo.block == "collision_course":
             block = np.where(moving, pre.collision_course_deg(trend), block)
         breached = np.maximum(0.0, distance) / radius
-        dodge, carry_on = self._dodge(p, nav, moving & p.present, intended)
+        dodge, carry_on, give_way = self._dodge(p, nav, moving & p.present, intended)
         urgency = np.zeros(breached.shape)
         pairs = np.nonzero(p.present)
         if pairs[0].size:
@@ -204,18 +206,19 @@ class ArrayController:
                                                    "block": block[pairs]}, pairs[0].size)["urgency"]
         return {"moving": moving, "distance": distance, "safety_radius": radius, "breached": breached,
                 "theta_obs": theta_obs, "theta_obs_v": theta_obs_v, "trend": trend, "block": block, "urgency": urgency,
-                "dodge": dodge, "carry_on": carry_on}
+                "dodge": dodge, "carry_on": carry_on, "give_way": give_way}
 
     def _dodge(self, p: Sensed, nav: dict[str, np.ndarray], moving: np.ndarray,
                intended: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
         """:func:`preprocessing.dodge_direction_deg` for every moving (robot, obstacle) pair
         (0 elsewhere), each robot's committed sides read and updated as the controller does,
-        and the carry-on prediction (ObstacleAssessment.carry_on; inf where still)."""
+        the carry-on prediction (ObstacleAssessment.carry_on; inf where still) and give_way."""
         mo = self.h.spec.moving_obstacles
         dodge, carry_on = np.zeros(moving.shape), np.full(moving.shape, np.inf)
+        give_way = np.zeros(moving.shape, dtype=bool)
         r, m = np.nonzero(moving)
         if r.size == 0:
-            return dodge, carry_on
+            return dodge, carry_on, give_way
         heading = p.heading[r]
         px, py = p.centre_x[r] - p.obstacle_x[r, m], p.centre_y[r] - p.obstacle_y[r, m]
         ovx, ovy = p.obstacle_vx[r, m], p.obstacle_vy[r, m]
@@ -248,7 +251,11 @@ class ArrayController:
         now = _predicted_clearance(px, py, now_x, now_y, heading, *shape)
         carry_on[r, m] = np.minimum(np.where(px * go_x + py * go_y > 0.0, go, np.inf),
                                     np.where(px * now_x + py * now_y > 0.0, now, np.inf))
-        return dodge, carry_on
+        margin = self.h.switching.course_margin_m  # HierarchicalController._give_way
+        closing = px * ovx + py * ovy
+        give_way[r, m] = ((0.0 < margin) & (carry_on[r, m] < margin) & (stand >= mo.dodge_clearance_m)
+                          & (0.0 < closing) & (closing < mo.dodge_horizon_s * (ovx * ovx + ovy * ovy)))
+        return dodge, carry_on, give_way
 
     def _pass_side(self, p: Sensed, nav: dict[str, np.ndarray], o: dict[str, np.ndarray], slot: np.ndarray,
                    avoiding: np.ndarray) -> np.ndarray:

@@ -45,7 +45,7 @@ def _structures(real: type, max_obstacles: int) -> tuple[type, type]:
     class Assessment(ctypes.Structure):
         _fields_ = [("moving", ctypes.c_int), ("distance", real), ("safety_radius", real), ("breached", real),
                     ("theta_obs", real), ("theta_obs_v", real), ("trend", real), ("block", real), ("urgency", real),
-                    ("dodge", real), ("carry_on", real)]
+                    ("dodge", real), ("carry_on", real), ("give_way", ctypes.c_int)]
 
     class Decision_(ctypes.Structure):
         _fields_ = [("mode", ctypes.c_int), ("priority", ctypes.c_int), ("theta_fault", real), ("theta_boundary", real),
@@ -124,7 +124,7 @@ class CController:
         d = self._d
         assessments = tuple(
             ObstacleAssessment(o.name, bool(a.moving), a.distance, a.safety_radius, a.breached, a.theta_obs,
-                               a.theta_obs_v, a.trend, a.block, a.urgency, a.dodge, a.carry_on)
+                               a.theta_obs_v, a.trend, a.block, a.urgency, a.dodge, a.carry_on, bool(a.give_way))
             for o, a in zip(p.obstacles, d.assessment))
         decision = Decision(
             mode=_MODE_NAMES[d.mode], theta_fault=d.theta_fault, theta_boundary=d.theta_boundary,

@@ -40,7 +40,7 @@ MODES = ("NAVIGATION", "AVOID_STATIC", "AVOID_DYNAMIC")  # controller.py NAVIGAT
 # Every value the controller computes for a rule file (controller.py builds them as dicts).
 VALUES = tuple(f"I_{m}" for m in MICROPHONES) + (
     "theta_fault", "theta_boundary", "delta_theta", "d_boundary", "breached", "theta_obs", "theta_obs_v", "theta_dodge",
-    "pass_side", "turn_clearance", "steering_prev", "trend", "block", "steering_in", "traction_in")
+    "pass_side", "turn_clearance", "give_way", "steering_prev", "trend", "block", "steering_in", "traction_in")
 
 
 class ControllerCodegenError(RuntimeError):
@@ -164,7 +164,8 @@ class _Writer:
         code("int moving;", f"{R} distance, safety_radius, breached;",
              f"{R} theta_obs, theta_obs_v, trend, block;  /* deg */", f"{R} urgency;",
              f"{R} dodge;  /* deg, theta_dodge: the way out of a moving obstacle's path (0 when still) */",
-             f"{R} carry_on;  /* m, the least gap carrying straight on, at v_max or as now (infinite: still, or drawing away) */")
+             f"{R} carry_on;  /* m, the least gap carrying straight on, at v_max or as now (infinite: still, or drawing away) */",
+             "int give_way;  /* closing on the robot, carrying on would meet it, standing still lets it by */")
         code.close(f" {p}_assessment;")("")
         code("/* What the controller decided and why (controller.py Decision) and the command. */").open("typedef struct")
         code(f"int mode;       /* {P}_NAVIGATION, {P}_AVOID_STATIC or {P}_AVOID_DYNAMIC */",
@@ -321,7 +322,7 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
 {
     {p}values v;
     {R} v_rel, own_vx, own_vy, intended_vx, intended_vy, apart_x, apart_y, clearance_go, clearance_stop;
-    {R} now_vx, now_vy, clearance_now;
+    {R} now_vx, now_vy, clearance_now, closing;
     int code, side;
     a->moving = {p}norm(o->velocity_x, o->velocity_y) >= {P}_MOVING_SPEED_THRESHOLD_MPS;
     a->distance = {P}_D_OBS_IS_CLEARANCE ? o->clearance : o->centre_distance;
@@ -329,6 +330,7 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
     a->block = {p}block_angle_deg(nav->theta_fault, a->theta_obs);
     a->dodge = {L:0};
     a->carry_on = {INF};
+    a->give_way = 0;
     if (a->moving) {
         v_rel = {p}relative_speed_mps(o->velocity_x, o->velocity_y, p->velocity_x, p->velocity_y);
         a->safety_radius = {p}dynamic_safety_radius_m(s->r_safe_static, {P}_K_S, v_rel, {P}_A_MAX_MPS2);
@@ -363,6 +365,11 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
                                                      p->length, p->width, {P}_DODGE_HORIZON_S, {P}_CLEARANCE_SAMPLES);
             a->carry_on = {p}pymin(a->carry_on, clearance_now);
         }
+        /* _give_way */
+        closing = apart_x * o->velocity_x + apart_y * o->velocity_y;
+        a->give_way = {P}_COURSE_MARGIN_M > {L:0} && a->carry_on < {P}_COURSE_MARGIN_M
+                      && clearance_stop >= {P}_DODGE_CLEARANCE_M && {L:0} < closing
+                      && closing < {P}_DODGE_HORIZON_S * (o->velocity_x * o->velocity_x + o->velocity_y * o->velocity_y);
         a->dodge = {p}dodge_clear_of_equipment_deg(a->dodge, nav->theta_boundary,
                                                    nav->d_boundary < {P}_DODGE_WALL_NEAR_M, clearance_go,
                                                    clearance_stop, {P}_DODGE_CLEARANCE_M);
@@ -528,6 +535,7 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
         values.theta_dodge = priority->dodge;
         values.pass_side = {L:0};
         values.turn_clearance = {L:0};
+        values.give_way = {L:0};
         if (mode == {P}_AVOID_DYNAMIC) {
             code = {p}run_dynamic_avoidance(s, &values);
             steering = s->dynamic_avoidance.steering;
@@ -535,6 +543,7 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
         } else {
             values.pass_side = {p}ctl_pass_side(s, p, &p->obstacle[d->priority], priority, &nav);
             values.turn_clearance = {p}ctl_turn_clearance(s, p, &p->obstacle[d->priority], priority);
+            for (k = 0; k < p->n_obstacles; k++) if (d->assessment[k].give_way) values.give_way = {L:1};
             code = {p}run_static_avoidance(s, &values);
             steering = s->static_avoidance.steering;
             traction = s->static_avoidance.traction;

@@ -62,6 +62,7 @@ class ObstacleAssessment:
     urgency: float
     dodge: float = 0.0    # deg, the way out of a moving obstacle's path (preprocessing.dodge_direction_deg)
     carry_on: float = math.inf  # m, the least gap carrying straight on, at v_max or as now (inf: still, or drawing away)
+    give_way: bool = False  # closing on the robot, carrying on would meet it and standing still lets it by
 
 
 @dataclass(frozen=True)
@@ -128,7 +129,7 @@ class HierarchicalController:
         distance = o.clearance if s.distance == "clearance" else o.centre_distance
         theta_obs = math.degrees(o.bearing)
         block = pre.block_angle_deg(theta_fault, theta_obs)
-        dodge, carry_on = 0.0, math.inf
+        dodge, carry_on, give_way = 0.0, math.inf, False
         if moving:
             v_rel = pre.relative_speed_mps(o.velocity, p.velocity)
             radius = pre.dynamic_safety_radius_m(self.r_safe_static, s.k_s, v_rel, s.a_max_mps2)
@@ -150,6 +151,7 @@ class HierarchicalController:
                 wall_near=nav["d_boundary"] < mo.dodge_wall_near_m, committed=self._dodge_sides.get(o.name))
             self._dodge_sides[o.name] = side
             carry_on = self._carry_on(p, o, apart, go, clearances[0])
+            give_way = self._give_way(apart, o.velocity, carry_on, clearances[1])
             dodge = pre.dodge_clear_of_equipment_deg(
                 dodge, nav["theta_boundary"], nav["d_boundary"] < mo.dodge_wall_near_m,
                 clearance_go_m=clearances[0], clearance_stop_m=clearances[1], needed_m=mo.dodge_clearance_m)
@@ -160,7 +162,7 @@ class HierarchicalController:
         breached = pre.breached_level(distance, radius)
         urgency = self._run("urgency", {"breached": breached, "trend": trend, "block": block})["urgency"]
         return ObstacleAssessment(o.name, moving, distance, radius, breached, theta_obs, theta_obs_v,
-                                  trend, block, urgency, dodge, carry_on)
+                                  trend, block, urgency, dodge, carry_on, give_way)
 
     def _carry_on(self, p: Perception, o: ObstacleView, apart: tuple[float, float], go: tuple[float, float],
                   clearance_go: float) -> float:
@@ -176,6 +178,18 @@ class HierarchicalController:
         at_now = pre.predicted_clearance_m(apart, now, p.heading, o.radius, p.footprint,
                                            self.h.spec.moving_obstacles.dodge_horizon_s)
         return min(at_v_max, at_now)
+
+    def _give_way(self, apart: tuple[float, float], velocity: tuple[float, float], carry_on: float,
+                  clearance_stop: float) -> bool:
+        """ObstacleAssessment.give_way (static_avoidance's give_way): carrying on would pass the
+        obstacle within switching.course_margin_m, standing still would keep
+        moving_obstacles.dodge_clearance_m, and the obstacle closes on a robot that stands, its
+        closest approach within the dodge horizon (a standing prediction cut off by the horizon
+        before the obstacle comes by says nothing of standing)."""
+        margin, mo = self.h.switching.course_margin_m, self.h.spec.moving_obstacles
+        closing = apart[0] * velocity[0] + apart[1] * velocity[1]
+        return (0.0 < margin and carry_on < margin and clearance_stop >= mo.dodge_clearance_m
+                and 0.0 < closing < mo.dodge_horizon_s * (velocity[0] * velocity[0] + velocity[1] * velocity[1]))
 
     @staticmethod
     def priority_of(assessments: list[ObstacleAssessment]) -> ObstacleAssessment | None:
@@ -201,7 +215,8 @@ class HierarchicalController:
             values = dict(nav, breached=priority.breached, theta_obs=priority.theta_obs,
                           theta_obs_v=priority.theta_obs_v, theta_dodge=priority.dodge,
                           pass_side=self._pass_side(p, priority, nav) if mode == AVOID_STATIC else 0.0,
-                          turn_clearance=self._turn_clearance(p, priority) if mode == AVOID_STATIC else 0.0)
+                          turn_clearance=self._turn_clearance(p, priority) if mode == AVOID_STATIC else 0.0,
+                          give_way=float(mode == AVOID_STATIC and any(a.give_way for a in assessments)))
             out = self._run("dynamic_avoidance" if mode == AVOID_DYNAMIC else "static_avoidance", values)
         guarded = self._run("equipment_protection", dict(nav, steering_in=out["steering"], traction_in=out["traction"],
                                                          theta_obs=180.0 if mode == NAVIGATION else priority.theta_obs))

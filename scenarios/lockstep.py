@@ -101,7 +101,7 @@ class _Recorder:
         if keep_samples:
             self.floats = {k: np.zeros((n_steps, n_worlds)) for k in SAMPLE_FIELDS + DECISION_FIELDS}
             self.priority = np.full((n_steps, n_worlds), -1, dtype=np.intp)
-            self.obstacles = {k: np.zeros((n_steps, n_worlds, n_obstacles), dtype=bool if k == "moving" else float)
+            self.obstacles = {k: np.zeros((n_steps, n_worlds, n_obstacles), dtype=bool if k in ("moving", "give_way") else float)
                               for k in Decisions.OBSTACLE_FIELDS}
 
     def record(self, k: int, rows: np.ndarray, sample: dict[str, np.ndarray], d: Decisions) -> None:

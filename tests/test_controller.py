@@ -111,6 +111,19 @@ def test_a_walker_catching_up_a_slow_robot_is_judged_at_the_robot_s_own_speed(co
     assert (decision.assessments[0].carry_on < 0.0) is avoids          # a collision course at 0.02 m/s
 
 
+@pytest.mark.parametrize("centre, gives_way", [
+    ((3.3, 2.0), True),     # carrying on meets it (-14.5 cm), standing keeps 13.5 cm: let it by
+    ((3.0, 1.9), False),    # standing would be passed at 3.5 cm: standing is no way to let it by
+    ((3.7, 2.05), False),   # carry-on 9 cm, "standing 20 cm" only because 10 s end before it comes by
+], ids=["let-it-by", "standing-too-close", "beyond-the-horizon"])
+def test_give_way_marks_a_walker_that_standing_still_lets_by(controller, centre, gives_way):
+    """ObstacleAssessment.give_way, static avoidance's give_way input: a walker crossing from the
+    right at 0.1 m/s."""
+    _, decision = HierarchicalController(controller.h).decide(scene([("walker", centre, (-0.1, 0.0), 0.15)]))
+    assert decision.assessments[0].give_way is gives_way
+    assert decision.assessments[0].carry_on < controller.h.switching.course_margin_m   # in each, carrying on fails
+
+
 def test_a_moving_obstacle_that_carrying_on_clears_does_not_trigger_avoidance(controller):
     """Crossing 1 m ahead of the robot's path (its relative path misses the centre by 0.7 m)."""
     _, decision = HierarchicalController(controller.h).decide(scene([("walker", (3.5, 3.5), (-0.1, 0.0), 0.15)]))

@@ -18,7 +18,7 @@ import pytest
 import yaml
 
 import fuzzyspec
-from fuzzy_diag.scenarios.controller import AVOID_DYNAMIC, NAVIGATION
+from fuzzy_diag.scenarios.controller import AVOID_DYNAMIC, NAVIGATION, HierarchicalController
 from fuzzy_diag.scenarios.prepare import prepare
 from fuzzy_diag.scenarios.runner import run
 from fuzzy_diag.scenarios.world import load_world
@@ -345,7 +345,7 @@ def test_11_beside_an_obstacle_near_the_fault_the_robot_steers_for_the_fault():
         "delta_theta": np.array([d.delta_theta for d in beside]),
         "theta_fault": np.array([d.theta_fault for d in beside]),
         "pass_side": np.ones(len(beside)),
-        "turn_clearance": np.zeros(len(beside)),
+        "turn_clearance": np.zeros(len(beside)), "give_way": np.zeros(len(beside)),
     })["steering"]
     pillar_side = np.sign([d.assessments[0].theta_obs for d in beside])
     fault = np.array([d.theta_fault for d in beside])
@@ -449,6 +449,22 @@ def test_course_a_a_moving_obstacle_is_avoided_once_carrying_on_would_meet_it():
     assert first.decision.necessity < 0.5 and first.t < first_before.t
     walker = next(a for a in first.decision.assessments if a.name == "walker")
     assert walker.carry_on < 0.10                                       # what started it
+
+
+def test_give_a_avoiding_a_still_obstacle_the_robot_gives_way_to_a_walker(monkeypatch):
+    """In static avoidance of a pillar with a walker coming head-on: without giving way the robot
+    drove round the pillar into the walker's path (passed at 1.7 cm); giving way (carrying on
+    meets the walker, standing lets it by) it stands until the walker is by."""
+    now = run_world("give_a_drove_round_a_pillar_into_a_walker")
+    assert_clean(now)
+    giving = [s.decision for s in now.samples if s.decision.mode == "avoid_static"
+              and any(a.give_way for a in s.decision.assessments)]
+    assert giving, "the robot never gave way while avoiding the pillar"
+    n_give = fuzzyspec.load(RULEBASES / "static_avoidance.yaml").constants["N_GIVE"]
+    assert all(d.traction <= n_give + 1e-12 for d in giving)
+    monkeypatch.setattr(HierarchicalController, "_give_way", lambda self, *args: False)
+    before = run_world("give_a_drove_round_a_pillar_into_a_walker")
+    assert _min_obstacle_clearance(before) < 0.05                      # the failure, reproduced
 
 
 def _lock_flips(result) -> int:

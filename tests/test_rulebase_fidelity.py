@@ -394,7 +394,7 @@ def _static_points(fis, breached_label, cell_of, output):
                            "delta_theta": centre(fis, "delta_theta", dt),
                            "theta_fault": tf,
                            "pass_side": side,
-                           "turn_clearance": centre(fis, "turn_clearance", turn)})
+                           "turn_clearance": centre(fis, "turn_clearance", turn), "give_way": 0.0})
             if output == "steering" and col in BESIDE and breached_label != "S":
                 expected.append(_beside_steering(fis, d, col, tf, enhanced, turn == "Clear"))
             else:
@@ -402,6 +402,26 @@ def _static_points(fis, breached_label, cell_of, output):
             where.append(f"breached={breached_label}, d_boundary={d}, delta_theta={dt}, theta_obs={col}, "
                          f"theta_fault={tf:g}, theta_boundary={tb:g}, pass_side={side:g}, turn_clearance={turn}")
     check(fis, output, points, expected, where)
+
+
+def test_static_giving_way_brakes_and_leaves_the_steering_alone(systems):
+    """Departure (issue 10, sixth round): with give_way 1 (a moving obstacle to let by) the
+    traction is N_GIVE whatever else holds, the steering what it is without it; with give_way
+    0 the rule adds nothing (the paper's cells, checked above, hold exactly)."""
+    fis = systems["static_avoidance"]
+    grid = list(itertools.product(("E", "PC", "S"), T.D_BOUNDARY, T.DELTA, T.THETA7, (-60.0, 60.0), (1.0, -1.0), (0.0, 0.5)))
+    def at(give_way):
+        columns = list(zip(*grid))
+        return fis.evaluate({"breached": np.array([centre(fis, "breached", b) for b in columns[0]]),
+                             "d_boundary": np.array([centre(fis, "d_boundary", d) for d in columns[1]]),
+                             "delta_theta": np.array([centre(fis, "delta_theta", dt) for dt in columns[2]]),
+                             "theta_obs": np.array([centre(fis, "theta_obs", c) for c in columns[3]]),
+                             "theta_fault": np.array(columns[4]), "pass_side": np.array(columns[5]),
+                             "turn_clearance": np.array(columns[6]), "give_way": np.full(len(grid), give_way)})
+    off, on = at(0.0), at(1.0)
+    assert np.all(on["traction"] == fis.constants["N_GIVE"]) and fis.constants["N_GIVE"] < 0
+    np.testing.assert_array_equal(on["steering"], off["steering"])
+    assert np.all(off["traction"] > fis.constants["N_GIVE"])          # no cell brakes that hard without it
 
 
 @pytest.mark.parametrize("breached", ["PC", "E"])
@@ -414,7 +434,7 @@ def test_static_crossing_an_obstacles_front_turns_at_l3(systems, breached):
         for d in T.D_BOUNDARY:
             out = fis.evaluate({"breached": centre(fis, "breached", breached), "theta_obs": centre(fis, "theta_obs", col),
                                 "d_boundary": centre(fis, "d_boundary", d), "delta_theta": 90.0, "pass_side": side,
-                                "theta_fault": 90.0, "turn_clearance": 0.0})
+                                "theta_fault": 90.0, "turn_clearance": 0.0, "give_way": 0.0})
             assert out["steering"] == pytest.approx(side * fis.constants["L3" + e]), (col, d)
 
 
@@ -519,7 +539,7 @@ def test_an_obstacle_dead_ahead_is_avoided_at_l3_on_the_side_chosen(systems):
     base = {"breached": centre(stat, "breached", "PC"), "theta_obs": 0.0, "delta_theta": 90.0}
     for d, side, fault, turn in itertools.product((1.0, 0.0), (1.0, -1.0), (-90.0, 0.0, 90.0), (0.0, 0.5)):
         assert stat.evaluate(dict(base, d_boundary=d, pass_side=side, theta_fault=fault,   # whatever the fault
-                                  turn_clearance=turn))["steering"] == \
+                                  turn_clearance=turn, give_way=0.0))["steering"] == \
             pytest.approx(side * stat.constants["L3"])
 
 
@@ -684,5 +704,5 @@ def test_the_forward_sector_never_averages_to_no_turn(systems):
         s = stat.evaluate({"breached": np.full_like(obs, centre(stat, "breached", "PC")), "theta_obs": obs,
                            "d_boundary": d, "delta_theta": np.full_like(obs, 120.0),
                            "pass_side": np.full_like(obs, side), "theta_fault": np.full_like(obs, fault),
-                           "turn_clearance": np.full_like(obs, turn)})["steering"]
+                           "turn_clearance": np.full_like(obs, turn), "give_way": np.zeros_like(obs)})["steering"]
         assert np.all(side * s >= stat.constants["L2"] - TOL), s
