@@ -467,6 +467,19 @@ def test_give_a_avoiding_a_still_obstacle_the_robot_gives_way_to_a_walker(monkey
     assert _min_obstacle_clearance(before) < 0.05                      # the failure, reproduced
 
 
+def test_abeam_a_a_fault_just_past_abeam_beside_its_wall_is_turned_to_the_long_way():
+    """The fault 100 deg off the heading on a wall 0.43 m away on that side: with the
+    equipment side counting fully only from 120 deg the robot turned toward the fault, into
+    its wall, and stopped there 0.75 m short; counting fully from 105 deg it turns away,
+    round, and arrives."""
+    before = _run_with("abeam_a_turned_into_the_faults_wall", ["rules.navigation.constants.BEHIND_SPAN_DEG=30"])
+    assert before.metrics["outcome"] == "stalled" and before.metrics["final_fault_distance_m"] > 0.5
+    assert before.samples[5].decision.steering_deg < -20.0             # the first turn: right, toward the fault
+    now = run_world("abeam_a_turned_into_the_faults_wall")
+    assert_clean(now)
+    assert now.samples[5].decision.steering_deg > 20.0                 # left, away from the wall
+
+
 def _lock_flips(result) -> int:
     """Steps on which navigation's steering went from one lock to the other."""
     nav = [s.decision.steering_deg for s in result.samples if s.decision.mode == NAVIGATION]
@@ -477,7 +490,10 @@ def test_slide_a_with_the_fault_behind_the_turn_under_way_keeps_its_side():
     """The fault behind, a wall ~1.1 m off where the two turn preferences balance: the full-lock
     turn flipped side every few centimetres and the robot drove out of the cell's open side
     (stalled 3.6 m from the fault); keeping the turn under way, it turns round and arrives."""
-    before = _run_with("slide_a_out_of_the_open_side", ["rules.navigation.constants.K_KEEP=0"])
+    # (with the fault-behind ramp of then, fully from 120 deg: the sixth round's 105 also
+    # changes how this robot fails without K_KEEP, timing out instead of stalling)
+    before = _run_with("slide_a_out_of_the_open_side", ["rules.navigation.constants.K_KEEP=0",
+                                                        "rules.navigation.constants.BEHIND_SPAN_DEG=30"])
     assert before.metrics["outcome"] == "stalled" and before.metrics["final_fault_distance_m"] > 2.0
     assert min(s.y for s in before.samples) < -0.5                      # out of the cell (its open side is y = 0)
     assert _lock_flips(before) > 30

@@ -315,14 +315,19 @@ def test_navigation_fault_behind_turns_at_full_lock(systems):
 
 
 def test_navigation_fault_behind_turns_away_from_equipment_within_reach(systems):
-    """Well behind (|theta_fault| >= 120) and with the equipment within a full-lock turn's reach,
-    the turn goes away from the equipment; the two preferences never average to no turn."""
+    """Well behind (|theta_fault| >= 105; 120 before the sixth round) and with the equipment
+    within a full-lock turn's reach, the turn goes away from the equipment; the two
+    preferences never average to no turn."""
     fis = systems["navigation"]
     l6 = fis.constants["L6"]
     assert fault_behind(fis, 150.0, 90.0, 0.5) == pytest.approx(-l6)    # fault behind-left, wall on the left: right
     assert fault_behind(fis, -150.0, -90.0, 0.5) == pytest.approx(l6)   # mirrored
     assert fault_behind(fis, 150.0, -90.0, 0.5) == pytest.approx(l6)    # wall on the right: left, toward the fault
-    assert fault_behind(fis, 100.0, 90.0, 0.5) == pytest.approx(l6)     # fault abeam: toward it
+    assert fault_behind(fis, 95.0, 90.0, 0.5) == pytest.approx(l6)      # fault abeam: toward it
+    # 10 deg past abeam with its wall in reach: away from the wall (the turn toward the fault
+    # sweeps into it: navigation-1700-0034 met that wall at 45 deg and stopped)
+    assert fault_behind(fis, 100.0, 90.0, 0.5) == pytest.approx(-l6)
+    assert fault_behind(fis, -100.0, -90.0, 0.5) == pytest.approx(l6)
     # across the whole blend (distance and angle) the steering is a full-lock turn, never less
     for tf in np.linspace(95, 180, 18):
         for d in np.linspace(0.5, 1.5, 11):
