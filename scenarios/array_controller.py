@@ -251,9 +251,8 @@ class ArrayController:
         now = _predicted_clearance(px, py, now_x, now_y, heading, *shape)
         carry_on[r, m] = np.minimum(np.where(px * go_x + py * go_y > 0.0, go, np.inf),
                                     np.where(px * now_x + py * now_y > 0.0, now, np.inf))
-        margin = self.h.switching.course_margin_m  # HierarchicalController._give_way
-        closing = px * ovx + py * ovy
-        give_way[r, m] = ((0.0 < margin) & (carry_on[r, m] < margin) & (stand >= mo.dodge_clearance_m)
+        closing = px * ovx + py * ovy  # HierarchicalController._give_way
+        give_way[r, m] = (self._on_course(carry_on[r, m]) & (stand >= mo.dodge_clearance_m)
                           & (0.0 < closing) & (closing < mo.dodge_horizon_s * (ovx * ovx + ovy * ovy)))
         return dodge, carry_on, give_way
 
@@ -340,6 +339,11 @@ class ArrayController:
         right = self._swept_arrays(p, slot, ahead, -np.ones(len(rows)))
         return np.where(ahead, np.maximum(left, right), np.inf)
 
+    def _on_course(self, carry_on: np.ndarray) -> np.ndarray:
+        """:meth:`HierarchicalController._on_course` for an array of carry-on predictions."""
+        margin = self.h.switching.course_margin_m
+        return (carry_on < margin) & (0.0 < margin)
+
     def _switch(self, p: Sensed, priority: np.ndarray, necessity: np.ndarray, moving: np.ndarray,
                 escape: np.ndarray, carry_on: np.ndarray) -> np.ndarray:
         """:meth:`HierarchicalController._switch` for N robots: each robot's mode this step
@@ -351,7 +355,7 @@ class ArrayController:
         has = priority >= 0
         threshold = np.where(mode != NAV, sw.release_threshold, sw.avoid_threshold)
         wanted = np.where(has & ((necessity >= threshold) | (escape < sw.escape_margin_m)
-                                 | ((sw.course_margin_m > 0.0) & (carry_on < sw.course_margin_m))),
+                                 | self._on_course(carry_on)),
                           np.where(moving, DYNAMIC, STATIC), NAV)
         fresh = np.isnan(since)
         dwelt = fresh | (p.t - np.where(fresh, p.t, since) >= sw.min_dwell_s - 1e-9)

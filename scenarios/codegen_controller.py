@@ -315,6 +315,12 @@ static void {p}ctl_navigation_inputs(const {p}state *s, const {p}perception *p, 
     v->steering_prev = s->steering_prev;
 }
 
+/* _on_course: carrying on would pass within COURSE_MARGIN_M (never with the margin 0: off) */
+static int {p}ctl_on_course({R} carry_on)
+{
+    return {P}_COURSE_MARGIN_M > {L:0} && carry_on < {P}_COURSE_MARGIN_M;
+}
+
 /* obstacle_inputs: breached level, trend and block angles of one obstacle, the way out of a
  * moving one's path (keeping the side chosen, by id, in the state), then its urgency */
 static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}obstacle *o, const {p}values *nav,
@@ -367,8 +373,7 @@ static int {p}ctl_obstacle_inputs({p}state *s, const {p}perception *p, const {p}
         }
         /* _give_way */
         closing = apart_x * o->velocity_x + apart_y * o->velocity_y;
-        a->give_way = {P}_COURSE_MARGIN_M > {L:0} && a->carry_on < {P}_COURSE_MARGIN_M
-                      && clearance_stop >= {P}_DODGE_CLEARANCE_M && {L:0} < closing
+        a->give_way = {p}ctl_on_course(a->carry_on) && clearance_stop >= {P}_DODGE_CLEARANCE_M && {L:0} < closing
                       && closing < {P}_DODGE_HORIZON_S * (o->velocity_x * o->velocity_x + o->velocity_y * o->velocity_y);
         a->dodge = {p}dodge_clear_of_equipment_deg(a->dodge, nav->theta_boundary,
                                                    nav->d_boundary < {P}_DODGE_WALL_NEAR_M, clearance_go,
@@ -449,7 +454,7 @@ static int {p}ctl_switch({p}state *s, {R} t, {R} necessity, const {p}assessment 
 {
     int k, wanted = {P}_NAVIGATION, avoiding = s->mode != {P}_NAVIGATION, dwelt;
     if (priority && (necessity >= (avoiding ? {P}_RELEASE_THRESHOLD : {P}_AVOID_THRESHOLD)
-                     || escape < {P}_ESCAPE_MARGIN_M || ({P}_COURSE_MARGIN_M > {L:0} && priority->carry_on < {P}_COURSE_MARGIN_M))) {
+                     || escape < {P}_ESCAPE_MARGIN_M || {p}ctl_on_course(priority->carry_on))) {
         wanted = priority->moving ? {P}_AVOID_DYNAMIC : {P}_AVOID_STATIC;
     }
     dwelt = !s->has_since || t - s->since >= {P}_MIN_DWELL_S - {P}_DWELL_SLACK_S;

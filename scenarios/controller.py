@@ -186,10 +186,15 @@ class HierarchicalController:
         moving_obstacles.dodge_clearance_m, and the obstacle closes on a robot that stands, its
         closest approach within the dodge horizon (a standing prediction cut off by the horizon
         before the obstacle comes by says nothing of standing)."""
-        margin, mo = self.h.switching.course_margin_m, self.h.spec.moving_obstacles
+        mo = self.h.spec.moving_obstacles
         closing = apart[0] * velocity[0] + apart[1] * velocity[1]
-        return (0.0 < margin and carry_on < margin and clearance_stop >= mo.dodge_clearance_m
+        return (self._on_course(carry_on) and clearance_stop >= mo.dodge_clearance_m
                 and 0.0 < closing < mo.dodge_horizon_s * (velocity[0] * velocity[0] + velocity[1] * velocity[1]))
+
+    def _on_course(self, carry_on: float) -> bool:
+        """Carrying on would pass within switching.course_margin_m (never with the margin 0: off)."""
+        margin = self.h.switching.course_margin_m
+        return 0.0 < margin and carry_on < margin
 
     @staticmethod
     def priority_of(assessments: list[ObstacleAssessment]) -> ObstacleAssessment | None:
@@ -283,7 +288,7 @@ class HierarchicalController:
         avoiding = self._mode != NAVIGATION
         wanted_avoid = priority is not None and (necessity >= (sw.release_threshold if avoiding else sw.avoid_threshold)
                                                  or escape < sw.escape_margin_m
-                                                 or 0.0 < sw.course_margin_m and priority.carry_on < sw.course_margin_m)
+                                                 or self._on_course(priority.carry_on))
         wanted = (AVOID_DYNAMIC if priority.moving else AVOID_STATIC) if wanted_avoid else NAVIGATION
         dwelt = self._since is None or t - self._since >= sw.min_dwell_s - 1e-9
         # Avoidance starts at once (safety first); going back to navigation waits out the dwell,

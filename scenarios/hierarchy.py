@@ -40,8 +40,10 @@ SUPPLIED: dict[str, set[str]] = {
     "navigation": {"theta_fault", "delta_theta", "d_boundary", "theta_boundary",
                    "steering_prev"},  # issue 10: the previous step's steering command (deg)
     "static_avoidance": {"breached", "theta_obs", "d_boundary", "delta_theta", "theta_fault", "theta_boundary",
-                         "pass_side", "turn_clearance",
-                         "give_way"},  # issue 10: 1 when a moving obstacle should be let by (controller.py ObstacleAssessment.give_way)  # issue 10: +1/-1, the side to pass the obstacle on (preprocessing.static_pass_side)
+                         # issue 10: pass_side +1/-1, the side to pass the obstacle on (preprocessing.static_pass_side);
+                         # turn_clearance (swept_turn_clearance_m); give_way 1 when a moving obstacle should be let by
+                         # (controller.py ObstacleAssessment.give_way)
+                         "pass_side", "turn_clearance", "give_way"},
     "dynamic_avoidance": {"breached", "theta_obs", "theta_obs_v", "theta_dodge", "d_boundary", "delta_theta",
                           "theta_fault", "theta_boundary"},
     "necessity": {"breached", "trend", "block"},
