@@ -27,7 +27,8 @@ description: >-
   bearing, the smaller turn) when the fault's direction lies beyond the obstacle on that
   side, clear of it; the only open side when an equipment wall closes the other (gap
   between the obstacle and the wall narrower than protection margin + half the robot's
-  width + 5 cm); the natural side when the obstacle is 5 deg or more off the heading;
+  width + 5 cm + 10 cm to steer, preprocessing.PASS_GAP_SLACK_M); the natural side
+  when the obstacle is 5 deg or more off the heading;
   else the fault's side of the obstacle, sgn(theta_fault - theta_obs) with 0 read as
   left (the paper's Z cell; relative to the obstacle so that turning does not flip it,
   the left tie the paper reports for its head-on case, 6.3). With the natural side

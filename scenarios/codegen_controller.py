@@ -252,6 +252,7 @@ class _Writer:
                 ("NO_OBSTACLE_BEARING_DEG", 180.0, "equipment_protection's theta_obs in navigation"),
                 ("PROTECTION_MARGIN_M", eq.protection_margin_m, "equipment.protection_margin_m (static_pass_side)"),
                 ("PASS_CLEARANCE_M", preprocessing.PASS_CLEARANCE_M, "preprocessing.PASS_CLEARANCE_M"),
+                ("PASS_GAP_SLACK_M", preprocessing.PASS_GAP_SLACK_M, "preprocessing.PASS_GAP_SLACK_M"),
                 ("PASS_FAULT_CLEAR_DEG", preprocessing.PASS_FAULT_CLEAR_DEG, "preprocessing.PASS_FAULT_CLEAR_DEG"),
                 ("PASS_TIE_DEG", preprocessing.PASS_TIE_DEG, "preprocessing.PASS_TIE_DEG"),
                 ("PASS_TURN_RADIUS_M", preprocessing.PASS_TURN_RADIUS_M, "preprocessing.PASS_TURN_RADIUS_M"),

@@ -272,6 +272,17 @@ PASS_FAULT_CLEAR_DEG = 10.0  # the fault line must miss the obstacle by this muc
 PASS_TIE_DEG = 5.0           # an obstacle within this of dead ahead has no "natural" side
 PASS_TURN_PREFER_M = 0.01    # a full-lock turn that leaves 1 cm more room decides a tie (static_pass_side, 4.)
 PASS_TURN_RADIUS_M = 0.6     # the centre of mass's turn at the avoidance's L3 (0.25 m / tan 24 deg = 0.56 m) and the steering's lag
+# The room a gap beside a still obstacle must leave the robot to steer through it (issue 10,
+# eighth round): the gap test (static_pass_side, 2.) compared the gap with the exact width of a
+# robot passing parallel to the wall (margin + w/2 + 5 cm), with no slack. A robot passes a
+# gap at an angle, turning round the obstacle: the footprint's half-extent across the gap,
+# (w cos a + l sin a) / 2, is 9.4 cm more than w/2 at a = 30 deg (0.429 x 0.190 m). Robots
+# steered into gaps 0-10 cm wider than that bound and stalled at the boundary or grazed the
+# obstacle. Tuning seeds 1600-1800 (600 worlds per family) at 0 / 0.05 / 0.10 / 0.15 / 0.20 m:
+# static 575 / 576 / 577 / 577 / 577, moving 578 / 579 / 579 / 579 / 579, mixed 559 / 560 /
+# 560 / 560 / 560 clean, contacts unchanged; validation seed 2100 (400 mixed worlds) 365 at
+# 0 and 0.10, 363 at 0.15; seed 2000 (200 per family) mixed 176 -> 177 at 0.10.
+PASS_GAP_SLACK_M = 0.10
 
 
 def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distance_m: float, radius_m: float,
@@ -296,9 +307,9 @@ def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distan
     2. The only open side, when the other is closed and the robot can still get round to
        it: a side is closed when an equipment wall lies on it (its direction more than 30°
        off the line of sight to the obstacle) nearer to the obstacle's surface than the
-       robot needs to pass between them outside the protection boundary (margin + w/2 +
-       5 cm). Failure mode 4: the paper's "steer away from the obstacle" squeezed the robot
-       into that gap. When the open side is across the obstacle's front, it is taken only
+       robot needs to pass between them outside the protection boundary and steer there
+       (margin + w/2 + 5 cm + ``PASS_GAP_SLACK_M``). Failure mode 4: the paper's "steer
+       away from the obstacle" squeezed the robot into that gap. When the open side is across the obstacle's front, it is taken only
        if a turn that way at ``PASS_TURN_RADIUS_M`` sweeps the footprint past the obstacle
        with 5 cm to spare; else the natural side (a stall at the wall, not a contact: a
        generated world, seed 1000 no. 73, hit its obstacle crossing too late).
@@ -324,7 +335,7 @@ def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distan
     if abs(block) >= half_angle + PASS_FAULT_CLEAR_DEG and (
             fault == natural or _can_cross(theta_obs_deg, centre_distance_m, radius_m, fault, half_width_m, half_length_m)):
         return fault
-    needed = protection_margin_m + half_width_m + PASS_CLEARANCE_M
+    needed = protection_margin_m + half_width_m + PASS_CLEARANCE_M + PASS_GAP_SLACK_M
     closed = {1: False, -1: False}
     for distance, bearing in walls:
         across = math.sin(math.radians(bearing - theta_obs_deg))

@@ -18,6 +18,7 @@ import pytest
 import yaml
 
 import fuzzyspec
+from fuzzy_diag.scenarios import preprocessing as pre
 from fuzzy_diag.scenarios.controller import AVOID_DYNAMIC, NAVIGATION, HierarchicalController
 from fuzzy_diag.scenarios.prepare import prepare
 from fuzzy_diag.scenarios.runner import run
@@ -500,3 +501,23 @@ def test_slide_a_with_the_fault_behind_the_turn_under_way_keeps_its_side():
     now = run_world("slide_a_out_of_the_open_side")
     assert_clean(now)
     assert _lock_flips(now) < 5
+
+
+@pytest.mark.parametrize("name, side_now", [("gap_a_stalled_in_a_gap_with_no_room_to_steer", -1.0),
+                                            ("gap_b_grazed_a_pillar_in_a_narrow_gap", -1.0)])
+def test_gap_a_b_a_gap_to_the_wall_with_no_room_to_steer_is_not_taken(monkeypatch, name, side_now):
+    """A pillar 0.45-0.50 m from the fault's wall: wide enough for the robot passing parallel
+    (0.445 m), not for one steering through at an angle. Counted open (no slack) the robot
+    turned into the gap and stalled at the boundary (gap_a, 0.74 m short) or grazed the pillar
+    (gap_b, 3.1 cm); with preprocessing.PASS_GAP_SLACK_M the first avoidance turns the other
+    way, round the pillar's open side, and the robot arrives clean."""
+    now = run_world(name)
+    assert_clean(now)
+    first = next(s.decision for s in now.samples if s.decision.mode == "avoid_static")
+    assert math.copysign(1.0, first.steering_deg) == side_now
+    monkeypatch.setattr(pre, "PASS_GAP_SLACK_M", 0.0)
+    before = run_world(name)
+    assert not before.metrics["clean_success"]                           # the failure, reproduced
+    assert before.metrics["outcome"] == "stalled" or _min_obstacle_clearance(before) < 0.05
+    first = next(s.decision for s in before.samples if s.decision.mode == "avoid_static")
+    assert math.copysign(1.0, first.steering_deg) == -side_now           # into the gap

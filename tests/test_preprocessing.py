@@ -219,7 +219,17 @@ def test_pass_side_avoids_the_gap_to_a_wall_too_narrow_to_pass():
     """Failure mode 4: an obstacle slightly right with the fault behind it, a wall on the left
     0.35 m beyond it (less than margin + w/2 + 5 cm = 0.445 m): pass on its right."""
     assert pass_side(-8.0, -5.0, walls=[wall_beside(0.35, -8.0)]) == -1
-    assert pass_side(-8.0, -5.0, walls=[wall_beside(0.50, -8.0)]) == 1     # wide enough: the natural side
+    assert pass_side(-8.0, -5.0, walls=[wall_beside(0.60, -8.0)]) == 1     # wide enough: the natural side
+
+
+def test_a_gap_with_no_room_to_steer_counts_as_closed():
+    """0.50 m fits the robot passing parallel (0.445 m) but leaves it under PASS_GAP_SLACK_M
+    (0.10 m) to steer, so it is closed; 0.545 m and more is open."""
+    needed = ROBOT["protection_margin_m"] + ROBOT["half_width_m"] + pre.PASS_CLEARANCE_M + pre.PASS_GAP_SLACK_M
+    assert pre.PASS_GAP_SLACK_M > 0.0
+    assert pass_side(-8.0, -5.0, walls=[wall_beside(0.50, -8.0)]) == -1
+    assert pass_side(-8.0, -5.0, walls=[wall_beside(needed - 0.005, -8.0)]) == -1
+    assert pass_side(-8.0, -5.0, walls=[wall_beside(needed + 0.005, -8.0)]) == 1
     assert pass_side(-8.0, -5.0, walls=[wall_beside(0.35, -8.0), wall_beside(0.35, -8.0, bearing=-90.0)]) == 1
 
 
