@@ -39,6 +39,7 @@ constants:
   N2: {value: -0.020, unit: m/s^2, note: "braking (MP/MN at VN): light, so that the robot can still turn toward the fault while creeping to the boundary (see N1) (issue 5 tuning: was -0.100)"}
   N3: {value: -0.030, unit: m/s^2, note: "braking (SP/SN at VN): light (see N1) (issue 5 tuning: was -0.150)"}
   N4: {value: -0.100, unit: m/s^2, note: "hardest braking: fault dead ahead at the boundary; with D_VN = 0 it acts on the boundary itself (issue 5 tuning: was -0.200)"}
+  N_GIVE: {value: -0.10, unit: m/s^2, note: "giving way to a moving obstacle (issue 10, eighth round; see the rule give_way: Present): static_avoidance.yaml's N_GIVE, the same brake for the same reason"}
   # --- d_boundary breakpoints (m, robot centre of mass to the nearest protection boundary,
   # which itself is 0.3 m in front of the equipment; 0 when on/inside it) --------------
   D_VN: {value: 0.0, unit: m, note: "VN fully true only on/inside the protection boundary (d_boundary = 0): the robot stops with its centre about on the boundary, the front ~9 cm from the equipment facing it. Was 0.02: the braking blend stopped the robot a few cm early, the sweep's mean final distance was 19.4 cm (> the paper's 18.7) (issue 5 tuning: was 0.02)"}
@@ -127,6 +128,13 @@ inputs:
       Left:  {shape: triangle, a: TB_FRONT, b: TB_SIDE, c: TB_BACK}
       Right: {shape: triangle, a: -TB_BACK, b: -TB_SIDE, c: -TB_FRONT}
       Back:  {shape: trapezoid, a: TB_SIDE, b: TB_BACK, c: 240, d: 270}   # 240 = -120, 270 = -90 once wrapped
+  give_way:
+    unit: "1"
+    description: "1 when a moving obstacle closes on the robot that carrying on would meet and standing still lets by (controller.py, ObstacleAssessment.give_way; as static_avoidance.yaml's), else 0"
+    range: {min: 0, max: 1}
+    terms:
+      Absent: {shape: left_shoulder, a: 0, b: 1}    # (not Yes/No: YAML 1.1 tools read those as booleans)
+      Present: {shape: right_shoulder, a: 0, b: 1}
 
 signals:
   steering_prev: {unit: deg, description: "the steering command of the previous control step (after equipment protection; 0 at the start): the fault-behind turn keeps its side across the reach blend (issue 10)"}
@@ -138,6 +146,22 @@ outputs:
   traction:
     unit: m/s^2
     range: {min: -0.2, max: 0.1}       # N4 .. P6
+
+rules:
+  # Giving way in navigation too (issue 10, eighth round; our design). The controller
+  # navigates while its priority obstacle, a still one, does not call for avoidance; a walker
+  # on a collision course that is not the priority (less urgent by the urgency table than a
+  # pillar beside the route) went unheeded: navigation drove on into its path, and static
+  # avoidance's give-way (static_avoidance.yaml) was not running. Validation worlds (seed
+  # 2100, mixed, never tuned on): walkers crossing from the side hit robots that were
+  # navigating past a pillar, where standing at the start would have let them by (the
+  # generator's fairness witness). Same signal, same brake as in static avoidance: with
+  # give_way 1 this rule alone sets the traction (Table 2 holds only with give_way Absent),
+  # the steering is unchanged; at 0 nothing changes. Tuning seeds 1600-1800 (600 per family):
+  # unchanged on every family (a walker on course is the priority there whenever it matters);
+  # seed 2100 (400 mixed worlds): clean 365 -> 366, obstacle contacts 14 -> 12.
+  - if: {give_way: Present}
+    then: {traction: N_GIVE}
 
 tables:
   # Table 1 is the paper's for a fault in the front half (columns Z to MN). One departure
@@ -224,6 +248,7 @@ tables:
   # bias the weighted mean; separate rows add up to exactly the N (or VN) membership.
   - name: Table 2
     output: traction
+    given: {give_way: Absent}
     columns: {input: theta_fault, terms: [Z, SP, SN, MP, MN, HP, HN]}
     rows:
       - when: {d_boundary: F, delta_theta: any}
@@ -251,14 +276,14 @@ surfaces:
     output: steering
     x: theta_fault
     y: delta_theta
-    fixed: {d_boundary: 1.0, theta_boundary: 180.0, steering_prev: 0.0}
+    fixed: {d_boundary: 1.0, theta_boundary: 180.0, steering_prev: 0.0, give_way: 0.0}
   - name: Table 2 traction over fault angle and boundary distance (fault on the nearest equipment)
     output: traction
     x: theta_fault
     y: d_boundary
-    fixed: {delta_theta: 10.0, theta_boundary: 10.0, steering_prev: 0.0}
+    fixed: {delta_theta: 10.0, theta_boundary: 10.0, steering_prev: 0.0, give_way: 0.0}
   - name: Table 2 traction over fault angle and boundary distance (fault elsewhere)
     output: traction
     x: theta_fault
     y: d_boundary
-    fixed: {delta_theta: 120.0, theta_boundary: 150.0, steering_prev: 0.0}
+    fixed: {delta_theta: 120.0, theta_boundary: 150.0, steering_prev: 0.0, give_way: 0.0}

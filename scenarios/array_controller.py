@@ -139,14 +139,17 @@ class ArrayController:
         chosen["theta_dodge"] = o["dodge"][rows, slot]
         chosen["pass_side"] = self._pass_side(p, nav, o, slot, mode == STATIC)
         chosen["turn_clearance"] = self._turn_clearance(p, o, slot, mode == STATIC)
-        chosen["give_way"] = np.where((mode == STATIC) & (o["give_way"] & p.present).any(axis=1), 1.0, 0.0)
+        giving_way = np.where((o["give_way"] & p.present).any(axis=1), 1.0, 0.0)  # navigation's and static avoidance's
+        chosen["give_way"] = np.where(mode == STATIC, giving_way, 0.0)
         steering, traction = np.zeros(n), np.zeros(n)
         for code, role in ((NAV, "navigation"), (STATIC, "static_avoidance"), (DYNAMIC, "dynamic_avoidance")):
             mine = np.flatnonzero(mode == code)
             if mine.size == 0:
                 continue
             values = {k: v[mine] for k, v in nav.items()}
-            if code != NAV:
+            if code == NAV:
+                values["give_way"] = giving_way[mine]
+            else:
                 values.update({k: v[mine] for k, v in chosen.items()})
             out = self._run(role, values, mine.size)
             steering[mine], traction[mine] = out["steering"], out["traction"]

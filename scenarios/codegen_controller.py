@@ -530,7 +530,10 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
     mode = {p}ctl_switch(s, p->t, d->necessity, priority,
                          priority ? {p}ctl_escape(s, p, &p->obstacle[d->priority], priority) : {INF});
     if (mode == {P}_NAVIGATION) {
-        code = {p}run_navigation(s, &nav);
+        values = nav;
+        values.give_way = {L:0};
+        for (k = 0; k < p->n_obstacles; k++) if (d->assessment[k].give_way) values.give_way = {L:1};
+        code = {p}run_navigation(s, &values);
         steering = s->navigation.steering;
         traction = s->navigation.traction;
     } else {  /* avoiding: there is a priority obstacle (_switch leaves avoidance when there is none) */

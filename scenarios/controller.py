@@ -214,14 +214,15 @@ class HierarchicalController:
                                                 "block": priority.block})["necessity"]
         escape = self._escape(p, priority)
         mode = self._switch(p.t, necessity, priority, escape)
+        giving_way = float(any(a.give_way for a in assessments))  # navigation's and static avoidance's give_way
         if mode == NAVIGATION:
-            out = self._run("navigation", nav)
+            out = self._run("navigation", dict(nav, give_way=giving_way))
         else:
             values = dict(nav, breached=priority.breached, theta_obs=priority.theta_obs,
                           theta_obs_v=priority.theta_obs_v, theta_dodge=priority.dodge,
                           pass_side=self._pass_side(p, priority, nav) if mode == AVOID_STATIC else 0.0,
                           turn_clearance=self._turn_clearance(p, priority) if mode == AVOID_STATIC else 0.0,
-                          give_way=float(mode == AVOID_STATIC and any(a.give_way for a in assessments)))
+                          give_way=giving_way if mode == AVOID_STATIC else 0.0)
             out = self._run("dynamic_avoidance" if mode == AVOID_DYNAMIC else "static_avoidance", values)
         guarded = self._run("equipment_protection", dict(nav, steering_in=out["steering"], traction_in=out["traction"],
                                                          theta_obs=180.0 if mode == NAVIGATION else priority.theta_obs))

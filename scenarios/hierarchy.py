@@ -38,7 +38,8 @@ SUPPLIED: dict[str, set[str]] = {
     "fault_azimuth": {"I_" + m for m in
                       ("F SL ML BL L BBL BML BSL B BSR BMR BBR R BR MR SR".split())},
     "navigation": {"theta_fault", "delta_theta", "d_boundary", "theta_boundary",
-                   "steering_prev"},  # issue 10: the previous step's steering command (deg)
+                   "steering_prev",  # issue 10: the previous step's steering command (deg)
+                   "give_way"},      # issue 10 (eighth round): as static_avoidance's
     "static_avoidance": {"breached", "theta_obs", "d_boundary", "delta_theta", "theta_fault", "theta_boundary",
                          # issue 10: pass_side +1/-1, the side to pass the obstacle on (preprocessing.static_pass_side);
                          # turn_clearance (swept_turn_clearance_m); give_way 1 when a moving obstacle should be let by

@@ -521,3 +521,23 @@ def test_gap_a_b_a_gap_to_the_wall_with_no_room_to_steer_is_not_taken(monkeypatc
     assert before.metrics["outcome"] == "stalled" or _min_obstacle_clearance(before) < 0.05
     first = next(s.decision for s in before.samples if s.decision.mode == "avoid_static")
     assert math.copysign(1.0, first.steering_deg) == -side_now           # into the gap
+
+
+def test_give_b_navigating_past_a_pillar_the_robot_gives_way_to_a_crossing_walker(monkeypatch):
+    """The priority a pillar that does not call for avoidance, a walker crossing on a collision
+    course: without navigation's give-way the robot drove on and the walker hit it; with it the
+    robot brakes at N_GIVE while the walker closes, lets it by, and arrives clean."""
+    now = run_world("give_b_navigated_past_a_pillar_into_a_crossing_walker")
+    assert_clean(now)
+    giving = [s.decision for s in now.samples if s.decision.mode == NAVIGATION
+              and any(a.give_way for a in s.decision.assessments)]
+    assert giving, "the robot never gave way while navigating"
+    assert all(d.priority == "pillar" for d in giving)                  # the walker was not the priority
+    n_give = fuzzyspec.load(RULEBASES / "navigation.yaml").constants["N_GIVE"]
+    assert all(d.mode_traction == n_give for d in giving)
+    run_rules = HierarchicalController._run
+    monkeypatch.setattr(HierarchicalController, "_run", lambda self, role, values: run_rules(
+        self, role, dict(values, give_way=0.0) if role == "navigation" else values))
+    before = run_world("give_b_navigated_past_a_pillar_into_a_crossing_walker")
+    assert before.metrics["outcome"] == "collision"                      # the failure, reproduced
+    assert before.metrics["contact"]["obstacles"] == ["walker"]

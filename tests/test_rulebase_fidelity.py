@@ -236,7 +236,7 @@ def test_table1_navigation_steering(systems):
                 # there, Table 1 depends on neither d_boundary nor where the equipment is
                 points.append({"theta_fault": centre(fis, "theta_fault", col),
                                "delta_theta": centre(fis, "delta_theta", dt),
-                               "d_boundary": d, "theta_boundary": tb, "steering_prev": 0.0})
+                               "d_boundary": d, "theta_boundary": tb, "steering_prev": 0.0, "give_way": 0.0})
                 expected.append(level(fis, row[col], 1.0, 1.0))
                 where.append(f"delta_theta={dt}, theta_fault={col}, d_boundary={d}, theta_boundary={tb:g}")
     check(fis, "steering", points, expected, where)
@@ -256,13 +256,13 @@ def test_arrival_steers_for_the_square_approach_near_the_faults_wall(systems):
             tf = centre(fis, "theta_fault", col)
             tb = tf - sign * beta              # the wall's normal, beta off the fault
             points.append({"theta_fault": tf, "delta_theta": beta, "d_boundary": d, "theta_boundary": tb,
-                           "steering_prev": 0.0})
+                           "steering_prev": 0.0, "give_way": 0.0})
             e = (2 * tf - tb + 180.0) % 360.0 - 180.0
             expected.append(max(-c["L6"], min(c["L6"], c["K_ARRIVE"] * e)))
             where.append(f"delta_theta={dt}, theta_fault={col}, theta_boundary={tb:g}, d_boundary={d}")
     check(fis, "steering", points, expected, where)
     square = fis.evaluate({"theta_fault": 0.0, "delta_theta": 0.0, "d_boundary": 0.2, "theta_boundary": 0.0,
-                           "steering_prev": 0.0})
+                           "steering_prev": 0.0, "give_way": 0.0})
     assert square["steering"] == pytest.approx(0.0)
 
 
@@ -279,7 +279,7 @@ def test_table2_navigation_traction(systems):
                 points.append({"theta_fault": centre(fis, "theta_fault", col),
                                "delta_theta": centre(fis, "delta_theta", dt),
                                "d_boundary": centre(fis, "d_boundary", d), "theta_boundary": 90.0,
-                               "steering_prev": 0.0})
+                               "steering_prev": 0.0, "give_way": 0.0})
                 expected.append(level(fis, cell, 1.0, 1.0))
                 where.append(f"d_boundary={d}, delta_theta={dt}, theta_fault={col}")
     assert covered == set(itertools.product(T.D_BOUNDARY, T.DELTA))
@@ -294,14 +294,14 @@ def test_table2_on_the_boundary_with_the_fault_to_one_side_creeps_on(systems):
     fis = systems["navigation"]
     for col in T.THETA7:
         out = fis.evaluate({"theta_fault": centre(fis, "theta_fault", col), "delta_theta": centre(fis, "delta_theta", "M"),
-                            "d_boundary": 0.0, "theta_boundary": 90.0, "steering_prev": 0.0})
+                            "d_boundary": 0.0, "theta_boundary": 90.0, "steering_prev": 0.0, "give_way": 0.0})
         assert out["traction"] == pytest.approx(fis.constants["P1"])
 
 
 def fault_behind(fis, theta_fault, theta_boundary, d_boundary, steering_prev=0.0):
     return fis.evaluate({"theta_fault": theta_fault, "delta_theta": abs((theta_fault - theta_boundary + 180) % 360 - 180),
                          "d_boundary": d_boundary, "theta_boundary": theta_boundary,
-                         "steering_prev": steering_prev})["steering"]
+                         "steering_prev": steering_prev, "give_way": 0.0})["steering"]
 
 
 def test_navigation_fault_behind_turns_at_full_lock(systems):
@@ -427,6 +427,26 @@ def test_static_giving_way_brakes_and_leaves_the_steering_alone(systems):
     assert np.all(on["traction"] == fis.constants["N_GIVE"]) and fis.constants["N_GIVE"] < 0
     np.testing.assert_array_equal(on["steering"], off["steering"])
     assert np.all(off["traction"] > fis.constants["N_GIVE"])          # no cell brakes that hard without it
+
+
+def test_navigation_giving_way_brakes_and_leaves_the_steering_alone(systems):
+    """Departure (issue 10, eighth round): navigation gives way as static avoidance does. With
+    give_way 1 the traction is N_GIVE (static avoidance's brake) wherever the robot is and
+    whatever it steers, the steering what it is without it; with give_way 0 Table 2 alone
+    (its cells are checked above)."""
+    fis = systems["navigation"]
+    grid = list(itertools.product(np.linspace(-180.0, 180.0, 25), np.linspace(0.0, 180.0, 7),
+                                  (0.0, 0.05, 0.3, 0.7, 2.0), np.linspace(-180.0, 180.0, 9), (-26.5, 0.0, 26.5)))
+    columns = [np.array(c) for c in zip(*grid)]
+    def at(give_way):
+        return fis.evaluate({"theta_fault": columns[0], "delta_theta": columns[1], "d_boundary": columns[2],
+                             "theta_boundary": columns[3], "steering_prev": columns[4],
+                             "give_way": np.full(len(grid), give_way)})
+    off, on = at(0.0), at(1.0)
+    assert fis.constants["N_GIVE"] == systems["static_avoidance"].constants["N_GIVE"] < 0
+    assert np.all(on["traction"] == fis.constants["N_GIVE"])
+    np.testing.assert_array_equal(on["steering"], off["steering"])
+    assert np.mean(off["traction"] > fis.constants["N_GIVE"]) > 0.9   # without it the robot mostly drives on
 
 
 @pytest.mark.parametrize("breached", ["PC", "E"])

@@ -28,7 +28,7 @@ def test_plot_surfaces_draws_every_listed_surface_of_every_builtin(tmp_path):
 def test_navigation_steering_grows_with_the_fault_angle_and_is_damped_when_delta_theta_is_large():
     fis = fuzzyspec.load(rulebases.resolve("builtin:navigation"))
     gx, gy, z = surface_grid(fis, "theta_fault", "delta_theta", "steering",
-                             {"d_boundary": 1.0, "theta_boundary": 180.0, "steering_prev": 0.0}, n=73)
+                             {"d_boundary": 1.0, "theta_boundary": 180.0, "steering_prev": 0.0, "give_way": 0.0}, n=73)
     theta, delta = gx[0], gy[:, 0]
     front = (theta >= -90) & (theta <= 90)
     small, large = int(np.argmin(abs(delta - 10))), int(np.argmin(abs(delta - 150)))

@@ -33,7 +33,7 @@
 - name: plot-surface-onto-the-users-png
   setup: {files: {s.png: "mine"}}
   args: [plot, surface, "builtin:navigation", --x, theta_fault, --y, delta_theta, --output, steering,
-         --set, d_boundary=1, --set, theta_boundary=0, --set, steering_prev=0, -o, s.png]
+         --set, d_boundary=1, --set, theta_boundary=0, --set, steering_prev=0, --set, give_way=0, -o, s.png]
   expect: [s.png, exists]
 
 - name: plot-surfaces-into-a-folder-of-the-users-pngs
