@@ -203,9 +203,9 @@ static int {p}can_cross({R} theta_obs_deg, {R} centre_distance_m, {R} radius_m, 
     "static_pass_side": """\
 /* Which side of a still obstacle to pass it on: +1 its left, -1 its right. In order: the fault's
  * side when the fault's direction lies beyond the obstacle on that side, clear of it (across the
- * obstacle's front only if can_cross); the only open side when an equipment wall closes the other (the gap between obstacle
- * and wall narrower than margin + w/2 + clearance + PASS_GAP_SLACK_M) and, across the obstacle's front, a turn that
- * way clears it (can_cross); the natural side when the obstacle is
+ * obstacle's front only if can_cross); the only open side when an equipment wall closes the other
+ * (the gap between obstacle and wall narrower than margin + w/2 + clearance + PASS_GAP_SLACK_M)
+ * and, across the obstacle's front, a turn that way clears it (can_cross); the natural side when the obstacle is
  * PASS_TIE_DEG or more off the heading; else the side whose full-lock turn leaves the more room
  * (turn_left_m, turn_right_m: swept_turn_clearance_m) when they differ by PASS_TURN_PREFER_M; else
  * the fault's side of the obstacle (0: left). */

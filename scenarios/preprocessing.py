@@ -309,9 +309,9 @@ def static_pass_side(theta_obs_deg: float, theta_fault_deg: float, centre_distan
        off the line of sight to the obstacle) nearer to the obstacle's surface than the
        robot needs to pass between them outside the protection boundary and steer there
        (margin + w/2 + 5 cm + ``PASS_GAP_SLACK_M``). Failure mode 4: the paper's "steer
-       away from the obstacle" squeezed the robot into that gap. When the open side is across the obstacle's front, it is taken only
-       if a turn that way at ``PASS_TURN_RADIUS_M`` sweeps the footprint past the obstacle
-       with 5 cm to spare; else the natural side (a stall at the wall, not a contact: a
+       away from the obstacle" squeezed the robot into that gap. When the open side is
+       across the obstacle's front, it is taken only if a turn that way at
+       ``PASS_TURN_RADIUS_M`` sweeps the footprint past the obstacle with 5 cm to spare; else the natural side (a stall at the wall, not a contact: a
        generated world, seed 1000 no. 73, hit its obstacle crossing too late).
     3. The natural side, unless the obstacle is within ``PASS_TIE_DEG`` of dead ahead.
     4. The side whose full-lock turn leaves the more room (``turn_clearance_m``: left,
