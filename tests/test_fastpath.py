@@ -12,7 +12,7 @@ from fuzzyspec import EvaluationError
 from fuzzyspec.expression_kernels import compile_expression
 from fuzzyspec.expressions import _evaluate, parse
 
-RULEBASES = sorted(p for p in (Path(__file__).parent.parent / "rulebases").glob("*.yaml") if p.name != "diagnostic_robot.yaml")
+RULEBASES = sorted(p for p in (Path(__file__).parent.parent / "rulebases").glob("*.yaml") if not p.name.startswith("diagnostic_robot"))
 
 
 def random_points(fis, n, seed, spill=0.2):
@@ -147,7 +147,7 @@ def test_compiled_expressions_equal_the_tree_walk(text):
 
 def test_rule_heavy_files_use_the_numpy_strengths_and_agree():
     heavy = [fis for fis in (fuzzyspec.load(p) for p in sorted((Path(__file__).parent.parent / "rulebases").glob("*.yaml"))
-                             if p.stem != "diagnostic_robot") if len(fis.rules) > 64]  # the numpy route of the scalar path
+                             if not p.stem.startswith("diagnostic_robot")) if len(fis.rules) > 64]  # the numpy route of the scalar path
     assert heavy
     for fis in heavy:
         test_every_rule_base_fast_paths_match_the_reference(Path(fis.source))

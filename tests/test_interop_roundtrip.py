@@ -18,8 +18,8 @@ FORMATS = ("fll", "fis")
 
 
 def rule_base_files() -> list[Path]:
-    # diagnostic_robot.yaml is the controller hierarchy, not a rule file.
-    return [p for p in rulebases.rule_files() if p.stem != "diagnostic_robot"]
+    # diagnostic_robot.yaml (and its tuned alternative) are controller hierarchies, not rule files.
+    return [p for p in rulebases.rule_files() if not p.stem.startswith("diagnostic_robot")]
 
 
 def try_export(fis: fuzzyspec.FuzzySystem, to: str) -> str | None:

@@ -26,7 +26,7 @@ SIGNALS = [(40.0, 60.0), (40.0, -60.0), (-40.0, 60.0), (-40.0, -60.0)]  # (theta
 TOL = 1e-9
 # Not one of the paper's tables: the hierarchy, and the equipment-protection stage (issue 10,
 # our design; several partitions over one input by design, tested on its own below).
-NOT_PAPER = {"diagnostic_robot", "equipment_protection"}
+NOT_PAPER = {"diagnostic_robot", "diagnostic_robot_tuned", "equipment_protection"}
 # A second partition over one input, by design: navigation's Approach/Open pair on
 # d_boundary (issue 10, the table "Arrival": where Table 1's rows M and S give way to the
 # square approach). Each partition is checked on its own.

@@ -29,7 +29,7 @@ def load(path):
 
 def test_every_shipped_rule_file_fits_the_rule_file_schema():
     check = validator(FileKind.rule_file)
-    files = [p for p in rulebases.rule_files() if p.stem != "diagnostic_robot"] + rulebases.example_files()
+    files = [p for p in rulebases.rule_files() if not p.stem.startswith("diagnostic_robot")] + rulebases.example_files()
     assert files
     for path in files:
         errors = [e.message for e in check.iter_errors(load(path))]
@@ -37,7 +37,8 @@ def test_every_shipped_rule_file_fits_the_rule_file_schema():
 
 
 def test_the_hierarchy_and_every_scenario_fit_their_schemas():
-    assert not list(validator(FileKind.hierarchy).iter_errors(load(rulebases.directory() / "diagnostic_robot.yaml")))
+    for hierarchy in ("diagnostic_robot.yaml", "diagnostic_robot_tuned.yaml"):
+        assert not list(validator(FileKind.hierarchy).iter_errors(load(rulebases.directory() / hierarchy))), hierarchy
     check = validator(FileKind.world)
     for name in catalog.names():
         errors = [e.message for e in check.iter_errors(load(catalog.resolve(f"builtin:{name}")))]

@@ -9,7 +9,7 @@ import fuzzyspec
 from fuzzy_diag.benchmarks.rule_grids import grid_file
 from fuzzyspec import sparse_path
 
-RULEBASES = sorted(p for p in (Path(__file__).parent.parent / "rulebases").glob("*.yaml") if p.name != "diagnostic_robot.yaml")
+RULEBASES = sorted(p for p in (Path(__file__).parent.parent / "rulebases").glob("*.yaml") if not p.name.startswith("diagnostic_robot"))
 
 
 def points(fis, n, seed):
