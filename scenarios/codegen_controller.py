@@ -504,7 +504,7 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
 {
     {p}values nav, values;
     const {p}assessment *priority = 0;
-    {R} theta_fault, steering, traction;
+    {R} theta_fault, steering, traction, giving_way = {L:0};
     int k, code, mode;
     if (p->n_obstacles < 0 || p->n_obstacles > {P}_MAX_OBSTACLES) return {P}_ERR_TOO_MANY_OBSTACLES;
     if (p->n_walls < 0 || p->n_walls > {P}_MAX_WALLS) return {P}_ERR_TOO_MANY_WALLS;
@@ -529,10 +529,11 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
     }
     mode = {p}ctl_switch(s, p->t, d->necessity, priority,
                          priority ? {p}ctl_escape(s, p, &p->obstacle[d->priority], priority) : {INF});
+    /* navigation's and static avoidance's give_way: some obstacle to let by */
+    for (k = 0; k < p->n_obstacles; k++) if (d->assessment[k].give_way) giving_way = {L:1};
     if (mode == {P}_NAVIGATION) {
         values = nav;
-        values.give_way = {L:0};
-        for (k = 0; k < p->n_obstacles; k++) if (d->assessment[k].give_way) values.give_way = {L:1};
+        values.give_way = giving_way;
         code = {p}run_navigation(s, &values);
         steering = s->navigation.steering;
         traction = s->navigation.traction;
@@ -552,7 +553,7 @@ int {p}step({p}state *s, const {p}perception *p, {p}decision *d)
         } else {
             values.pass_side = {p}ctl_pass_side(s, p, &p->obstacle[d->priority], priority, &nav);
             values.turn_clearance = {p}ctl_turn_clearance(s, p, &p->obstacle[d->priority], priority);
-            for (k = 0; k < p->n_obstacles; k++) if (d->assessment[k].give_way) values.give_way = {L:1};
+            values.give_way = giving_way;
             code = {p}run_static_avoidance(s, &values);
             steering = s->static_avoidance.steering;
             traction = s->static_avoidance.traction;
